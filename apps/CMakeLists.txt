@@ -1,0 +1,20 @@
+add_executable(vdem vdem.cpp)
+target_link_libraries(vdem PRIVATE vdem::verification CLI11::CLI11)
+target_compile_definitions(vdem PRIVATE VDEM_DATA_ROOT="${VDEM_DATA_ROOT}")
+
+# The verification tests come from the registry itself: after each build, vdem writes one CTest
+# test per case, variant and parameter point (labelled verification) into this file.
+set(VDEM_VERIFICATION_TESTS "${PROJECT_BINARY_DIR}/verification_tests.cmake")
+add_custom_command(TARGET vdem POST_BUILD
+  COMMAND vdem --data-root "${VDEM_DATA_ROOT}" ctest-script "${VDEM_VERIFICATION_TESTS}"
+          --exe "$<TARGET_FILE:vdem>"
+  COMMENT "Listing verification tests")
+file(WRITE "${PROJECT_BINARY_DIR}/verification_tests_include.cmake"
+  "if(EXISTS \"${VDEM_VERIFICATION_TESTS}\")\n"
+  "  include(\"${VDEM_VERIFICATION_TESTS}\")\n"
+  "else()\n"
+  "  add_test(vdem_NOT_BUILT \"${CMAKE_COMMAND}\" -E echo \"build vdem first\")\n"
+  "  set_tests_properties(vdem_NOT_BUILT PROPERTIES WILL_FAIL TRUE LABELS verification)\n"
+  "endif()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+  "${PROJECT_BINARY_DIR}/verification_tests_include.cmake")

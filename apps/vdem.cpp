@@ -1,0 +1,188 @@
+// The vdem command line: list and run verification cases, run scene files.
+#include "core/simulation.hpp"
+#include "harness/registry.hpp"
+#include "harness/runner.hpp"
+#include "io/scene_yaml.hpp"
+#include "io/trajectory_csv.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+
+#ifndef VDEM_DATA_ROOT
+#define VDEM_DATA_ROOT "."
+#endif
+
+namespace {
+
+// Exit codes: 0 success / verdict PASS, 1 verdict FAIL, 2 bad input, 3 unstable run.
+constexpr int kFail = 1, kBadInput = 2, kUnstable = 3;
+
+using namespace vdem;
+using namespace vdem::verification;
+
+int list_cases(const Registry& reg) {
+  for (const auto& c : reg.cases()) {
+    fmt::print("{}\n  {}\n  source: {}\n", c->name(), c->requirement(), c->source());
+    for (const std::string& v : c->variants())
+      fmt::print("  variant {}: {} points\n", v, c->points(v).size());
+  }
+  return 0;
+}
+
+// Writes a CTest script with one test per case, variant and point (and one per sweep), so that
+// the test list always follows the registry and its YAML files.
+int write_ctest_script(const Registry& reg, const std::string& path, const std::string& exe,
+                       const std::string& root) {
+  std::ofstream out(path);
+  if (!out) {
+    fmt::print(stderr, "{}: cannot be created for writing\n", path);
+    return kBadInput;
+  }
+  const auto test = [&](const std::string& name, const std::string& args) {
+    out << fmt::format("add_test([=[{}]=] \"{}\" --data-root \"{}\" verify {})\n", name, exe, root,
+                       args);
+    out << fmt::format("set_tests_properties([=[{}]=] PROPERTIES LABELS verification)\n", name);
+  };
+  for (const auto& c : reg.cases()) {
+    const auto variants = c->variants();
+    for (const std::string& v : variants) {
+      const std::string prefix = v == variants.front() ? c->name() : c->name() + "." + v;
+      for (const Point& p : c->points(v))
+        test(prefix + "." + p.label,
+             fmt::format("{} --variant {} --point {}", c->name(), v, p.label));
+    }
+    test(c->name() + ".sweep",
+         fmt::format("{} --variant {} --sweep-only", c->name(), variants.front()));
+  }
+  return 0;
+}
+
+template <class Engine> void print_summary(const Engine& e, double seconds) {
+  const Particles& p = e.particles();
+  fmt::print("finished at t = {:.6g} s after {} steps of {:.6g} s ({}), {:.3f} s wall\n", e.time(),
+             e.steps(), e.dt(), e.integrator_name(), seconds);
+  for (std::size_t i = 0; i < std::min<std::size_t>(p.size(), 10); ++i)
+    fmt::print("  particle {}: x = [{:.9g}, {:.9g}, {:.9g}] m, v = [{:.6g}, {:.6g}, {:.6g}] m/s\n",
+               p.id[i], p.position[i].x(), p.position[i].y(), p.position[i].z(), p.velocity[i].x(),
+               p.velocity[i].y(), p.velocity[i].z());
+}
+
+int run_scene(const std::string& file, const std::optional<std::string>& output_dir) {
+  Scene scene = load_scene(file);
+  Simulation sim = compose(scene);
+  std::optional<TrajectoryCsvWriter> trajectory;
+  long every = 1;
+  if (scene.outputs.trajectory_csv) {
+    std::filesystem::path f = scene.outputs.trajectory_csv->file;
+    if (output_dir)
+      f = std::filesystem::path(*output_dir) / f.filename();
+    trajectory.emplace(f.string());
+    every = scene.outputs.trajectory_csv->every_steps;
+    fmt::print("trajectory: {} (every {} steps)\n", f.string(), every);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  std::visit(
+      [&](auto& engine) {
+        if (trajectory) {
+          trajectory->write(engine.time(), engine.particles());
+          engine.run(scene.end_time, [&](const auto& e) {
+            if (e.steps() % every == 0)
+              trajectory->write(e.time(), e.particles());
+            return true;
+          });
+        } else {
+          engine.run(scene.end_time);
+        }
+        print_summary(
+            engine,
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      },
+      sim);
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"vdem: a verified discrete element method framework"};
+  app.require_subcommand(1);
+  std::string data_root = VDEM_DATA_ROOT;
+  app.add_option("--data-root", data_root, "folder holding data/ and verification/")
+      ->capture_default_str();
+
+  auto* list = app.add_subcommand("list", "list the verification cases");
+
+  auto* verify = app.add_subcommand("verify", "run a verification case and give its verdict");
+  std::string case_name;
+  RunOptions opts;
+  std::string point, csv;
+  bool sweep_only = false;
+  verify->add_option("case", case_name, "case name, e.g. DEM02")->required();
+  verify->add_option("--variant", opts.variant, "way of running it (default: the case's first)");
+  verify->add_option("--point", point, "run one parameter point only, e.g. kn5e5.en0.9");
+  verify->add_option("--csv", csv,
+                     "CSV file for the results (default: out/verification/CASE-VARIANT.csv)");
+  verify->add_flag("--sweep-only", sweep_only, "verdict of the checks across the sweep only");
+
+  auto* run = app.add_subcommand("run", "run a scene file");
+  std::string scene_file, output_dir;
+  run->add_option("scene", scene_file, "scene YAML file")->required();
+  run->add_option("--output-dir", output_dir, "folder for the scene's outputs");
+
+  auto* ctest = app.add_subcommand("ctest-script", "write the CTest file of verification tests");
+  ctest->group(""); // used by the build, not by people
+  std::string ctest_file, exe;
+  ctest->add_option("file", ctest_file)->required();
+  ctest->add_option("--exe", exe)->required();
+
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    if (*run)
+      return run_scene(scene_file,
+                       output_dir.empty() ? std::nullopt : std::optional<std::string>(output_dir));
+    const Registry reg = make_registry(data_root);
+    if (*list)
+      return list_cases(reg);
+    if (*ctest)
+      return write_ctest_script(reg, ctest_file, exe, data_root);
+    const Case* c = reg.find(case_name);
+    if (!c) {
+      fmt::print(stderr, "vdem verify: unknown case '{}' (see vdem list)\n", case_name);
+      return kBadInput;
+    }
+    if (!point.empty())
+      opts.point = point;
+    if (!csv.empty())
+      opts.csv_path = csv;
+    else if (point.empty())
+      opts.csv_path = fmt::format("out/verification/{}-{}.csv", c->name(),
+                                  opts.variant.empty() ? c->variants().front() : opts.variant);
+    const SweepResult r = run_case(*c, opts, stdout);
+    bool passed = r.passed();
+    if (sweep_only) {
+      passed = !r.sweep_checks.empty();
+      for (const Check& k : r.sweep_checks)
+        passed = passed && k.passed;
+    }
+    return passed ? 0 : kFail;
+  } catch (const InputError& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kBadInput;
+  } catch (const InstabilityError& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kUnstable;
+  } catch (const std::invalid_argument& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kBadInput;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kBadInput;
+  }
+}

@@ -1,0 +1,9 @@
+add_library(vdem_framework
+  core/simulation.cpp
+  forces/linear_spring_dashpot.cpp
+  io/scene_yaml.cpp
+  io/trajectory_csv.cpp
+  io/yaml_reader.cpp)
+add_library(vdem::framework ALIAS vdem_framework)
+target_include_directories(vdem_framework PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vdem_framework PUBLIC Eigen3::Eigen fmt::fmt yaml-cpp)

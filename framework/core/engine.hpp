@@ -1,0 +1,103 @@
+#pragma once
+// The step loop, templated on the integrator and the force model so that both are fixed at
+// compile time inside it. Checks after every step that the run is still physical and stops with
+// an InstabilityError that says what went wrong.
+#include "core/particles.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace vdem {
+
+class InstabilityError : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+struct EngineLimits {
+  // Kinetic energy above which the run is declared blown up, J (infinite = no check).
+  double max_kinetic_energy = std::numeric_limits<double>::infinity();
+};
+
+template <class Integrator, class Forces> class Engine {
+public:
+  using integrator_type = Integrator;
+  using forces_type = Forces;
+
+  Engine(Particles particles, Forces forces, double dt, EngineLimits limits)
+      : p_(std::move(particles)), forces_(std::move(forces)), dt_(dt), limits_(limits) {
+    forces_.evaluate(p_);
+  }
+
+  // Advances to t_end (or until observer(*this) returns false after a step).
+  template <class Observer> void run(double t_end, Observer&& observer) {
+    const long last = static_cast<long>(std::llround((t_end - t0_) / dt_));
+    while (steps_ < last) {
+      integrator_.step(p_, dt_, [this] { forces_.evaluate(p_); });
+      ++steps_;
+      check_health();
+      if (!observer(static_cast<const Engine&>(*this)))
+        break;
+    }
+  }
+  void run(double t_end) {
+    run(t_end, [](const Engine&) { return true; });
+  }
+
+  double time() const { return t0_ + static_cast<double>(steps_) * dt_; }
+  long steps() const { return steps_; }
+  double dt() const { return dt_; }
+  const Particles& particles() const { return p_; }
+  const Forces& forces() const { return forces_; }
+  static const char* integrator_name() { return Integrator::name; }
+
+  double kinetic_energy() const {
+    double e = 0.0;
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      e += 0.5 * p_.mass[i] * p_.velocity[i].squaredNorm();
+    return e;
+  }
+
+private:
+  // One pass: a NaN or infinity anywhere in the state makes the kinetic energy non-finite.
+  void check_health() const {
+    double ke = 0.0, position_sum = 0.0;
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+      ke += p_.mass[i] * p_.velocity[i].squaredNorm();
+      position_sum += p_.position[i].sum();
+    }
+    ke *= 0.5;
+    if (!std::isfinite(ke) || !std::isfinite(position_sum))
+      fail(first_non_finite());
+    if (forces_.deepest_wall_overlap_ratio() >= 1.0)
+      fail("a particle centre has crossed a wall (overlap >= radius): the step is too large for "
+           "the contact stiffness or the impact speed");
+    if (ke > limits_.max_kinetic_energy)
+      fail(fmt::format("kinetic energy {:.6g} J exceeds the bound {:.6g} J (energy blow-up)", ke,
+                       limits_.max_kinetic_energy));
+  }
+  std::string first_non_finite() const {
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      if (!p_.position[i].allFinite() || !p_.velocity[i].allFinite())
+        return fmt::format("particle {} has a non-finite position or velocity", p_.id[i]);
+    return "the kinetic energy is not finite";
+  }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InstabilityError(fmt::format("unstable run at t = {:.9g} s (step {}, dt = {:.6g} s): {}",
+                                       time(), steps_, dt_, what));
+  }
+
+  Particles p_;
+  Forces forces_;
+  Integrator integrator_;
+  double dt_;
+  double t0_ = 0.0;
+  long steps_ = 0;
+  EngineLimits limits_;
+};
+
+} // namespace vdem

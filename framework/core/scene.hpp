@@ -1,0 +1,77 @@
+#pragma once
+// A scene is plain data: what to simulate, as declared in a scene file. It knows nothing of
+// stepping; core/simulation.hpp composes a Simulation from it.
+#include "core/particles.hpp"
+#include "forces/linear_spring_dashpot.hpp"
+#include "walls/plane.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vdem {
+
+struct Material {
+  std::string name;
+  double density = 0.0; // kg/m^3
+};
+
+enum class NormalLaw { LinearSpringDashpot };
+
+// Contact parameters: one set for particle-particle pairs and one for particle-wall contacts
+// (MFIX's KN/DES_EN_INPUT and KN_W/DES_EN_WALL_INPUT).
+struct ContactModel {
+  NormalLaw law = NormalLaw::LinearSpringDashpot;
+  double k_n = 0.0;      // N/m, particle-particle
+  double e_n = 1.0;      // particle-particle restitution, in (0, 1]
+  double k_n_wall = 0.0; // N/m, particle-wall
+  double e_n_wall = 1.0;
+  EndOfContact end_of_contact = EndOfContact::Pull;
+};
+
+struct ParticleSpec {
+  Vec3 position = Vec3::Zero();
+  Vec3 velocity = Vec3::Zero();
+  double radius = 0.0;
+  int material = 0;
+};
+
+enum class IntegratorKind { SymplecticEuler, VelocityVerlet, AdamsBashforthMfix };
+
+struct TimeStepSpec {
+  enum class Kind {
+    Value,                   // dt given in seconds
+    FractionOfCollisionTime, // dt = value * shortest collision time of the scene's contacts
+    MfixRule                 // MFIX: particle-particle collision time (m* = m/2) / 50
+  };
+  Kind kind = Kind::Value;
+  double value = 0.0;
+};
+
+struct TrajectoryCsvOutput {
+  std::string file;
+  long every_steps = 1;
+};
+
+struct Outputs {
+  std::optional<TrajectoryCsvOutput> trajectory_csv;
+};
+
+struct Scene {
+  std::string source; // file it was read from, for messages
+  Vec3 gravity = Vec3::Zero();
+  std::vector<Material> materials;
+  ContactModel contact;
+  std::vector<PlaneWall> walls;
+  std::vector<ParticleSpec> particles;
+  IntegratorKind integrator = IntegratorKind::VelocityVerlet;
+  TimeStepSpec time_step;
+  double end_time = 0.0; // s
+  Outputs outputs;
+};
+
+const char* to_string(IntegratorKind k);
+std::optional<IntegratorKind> integrator_from_string(const std::string& name);
+std::vector<std::string> integrator_names();
+
+} // namespace vdem

@@ -1,0 +1,43 @@
+#pragma once
+// Linear spring-dashpot (LSD) normal contact, with the dashpot set from a target restitution
+// (references.md section 2; MFIX check_solids_dem, LIGGGHTS normal_model_hooke).
+#include <algorithm>
+#include <cmath>
+
+namespace vdem {
+
+// How the force behaves as the contact ends: plain LSD lets the dashpot pull (MFIX, LIGGGHTS
+// default); Clamp keeps it >= 0 (LIGGGHTS limitForce, LAMMPS limit_damping, Yade).
+enum class EndOfContact { Pull, Clamp };
+
+// Damping ratio zeta = |ln e| / sqrt(pi^2 + ln^2 e); depends on e_n only.
+double damping_ratio_from_restitution(double e_n);
+// eta_n = 2 zeta sqrt(m* k_n), N s/m.
+double damping_from_restitution(double e_n, double m_eff, double k_n);
+// Inverse of the above for an unclamped contact without gravity: e = exp(-beta t_c).
+double restitution_from_damping(double eta_n, double m_eff, double k_n);
+// Damped half-period pi / omega_d, s: the duration of an unclamped contact without gravity.
+double collision_time(double k_n, double eta_n, double m_eff);
+
+struct LinearSpringDashpot {
+  double k_n = 0.0;           // N/m
+  double two_zeta_sqrt_k = 0; // eta_n = two_zeta_sqrt_k * sqrt(m*), so one law serves any pair
+  EndOfContact end = EndOfContact::Pull;
+
+  static LinearSpringDashpot from_restitution(double k_n, double e_n, EndOfContact end) {
+    return {k_n, 2.0 * damping_ratio_from_restitution(e_n) * std::sqrt(k_n), end};
+  }
+
+  double eta(double m_eff) const { return two_zeta_sqrt_k * std::sqrt(m_eff); }
+
+  // Normal force magnitude (positive = repulsive) for overlap delta > 0 and its rate.
+  double force(double delta, double delta_rate, double m_eff) const {
+    const double f = k_n * delta + eta(m_eff) * delta_rate;
+    return end == EndOfContact::Clamp ? std::max(f, 0.0) : f;
+  }
+
+  // Natural angular frequency sqrt(k/m*), the quantity stability limits are stated in.
+  double omega0(double m_eff) const { return std::sqrt(k_n / m_eff); }
+};
+
+} // namespace vdem

@@ -1,0 +1,239 @@
+#include "io/scene_yaml.hpp"
+#include "io/yaml_reader.hpp"
+
+#include "core/simulation.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace vdem {
+
+namespace {
+
+void read_materials(const YamlReader& r, const YAML::Node& n, Scene& s) {
+  if (!n.IsSequence() || n.size() == 0)
+    r.fail("materials", "must be a non-empty list of {name, density}", n);
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string key = fmt::format("materials[{}]", i);
+    r.allow_keys(n[i], key, {"name", "density"});
+    Material m;
+    m.name = r.text(r.child(n[i], key, "name"), key + ".name");
+    for (const Material& other : s.materials)
+      if (other.name == m.name)
+        r.fail(key + ".name", fmt::format("duplicate material name '{}'", m.name), n[i]["name"]);
+    m.density = positive(r, r.child(n[i], key, "density"), key + ".density");
+    s.materials.push_back(m);
+  }
+}
+
+void read_contact(const YamlReader& r, const YAML::Node& n, Scene& s) {
+  r.allow_keys(n, "contact", {"law", "k_n", "e_n", "wall", "end_of_contact"});
+  ContactModel& c = s.contact;
+  if (n["law"]) {
+    const std::string law = r.text(n["law"], "contact.law");
+    if (law != "linear_spring_dashpot")
+      r.fail("contact.law", fmt::format("unknown law '{}' (known: linear_spring_dashpot)", law),
+             n["law"]);
+  }
+  c.k_n = positive(r, r.child(n, "contact", "k_n"), "contact.k_n");
+  c.e_n = restitution(r, r.child(n, "contact", "e_n"), "contact.e_n");
+  c.k_n_wall = c.k_n;
+  c.e_n_wall = c.e_n;
+  if (const YAML::Node w = n["wall"]) {
+    r.allow_keys(w, "contact.wall", {"k_n", "e_n"});
+    if (w["k_n"])
+      c.k_n_wall = positive(r, w["k_n"], "contact.wall.k_n");
+    if (w["e_n"])
+      c.e_n_wall = restitution(r, w["e_n"], "contact.wall.e_n");
+  }
+  if (const YAML::Node e = n["end_of_contact"]) {
+    const std::string v = r.text(e, "contact.end_of_contact");
+    if (v == "pull")
+      c.end_of_contact = EndOfContact::Pull;
+    else if (v == "clamp")
+      c.end_of_contact = EndOfContact::Clamp;
+    else
+      r.fail("contact.end_of_contact", fmt::format("must be 'pull' or 'clamp', got '{}'", v), e);
+  }
+}
+
+void read_walls(const YamlReader& r, const YAML::Node& n, Scene& s) {
+  if (!n.IsSequence())
+    r.fail("walls", "must be a list of {box: ...} or {plane: ...}", n);
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string key = fmt::format("walls[{}]", i);
+    r.allow_keys(n[i], key, {"box", "plane"});
+    if (n[i].size() != 1)
+      r.fail(key, "must hold exactly one of 'box' or 'plane'", n[i]);
+    if (const YAML::Node b = n[i]["box"]) {
+      r.allow_keys(b, key + ".box", {"min", "max"});
+      const Vec3 lo = r.vector3(r.child(b, key + ".box", "min"), key + ".box.min");
+      const Vec3 hi = r.vector3(r.child(b, key + ".box", "max"), key + ".box.max");
+      if (!(hi.array() > lo.array()).all())
+        r.fail(key + ".box", "max must exceed min in every coordinate", b);
+      for (const PlaneWall& w : make_box(lo, hi))
+        s.walls.push_back(w);
+    } else {
+      const YAML::Node p = n[i]["plane"];
+      const std::string pk = key + ".plane";
+      r.allow_keys(p, pk, {"point", "normal", "name"});
+      PlaneWall w;
+      w.point = r.vector3(r.child(p, pk, "point"), pk + ".point");
+      const Vec3 nrm = r.vector3(r.child(p, pk, "normal"), pk + ".normal");
+      if (nrm.norm() == 0.0)
+        r.fail(pk + ".normal", "must not be the zero vector", p["normal"]);
+      w.normal = nrm.normalized();
+      w.name = p["name"] ? r.text(p["name"], pk + ".name") : key;
+      s.walls.push_back(w);
+    }
+  }
+}
+
+void read_particles(const YamlReader& r, const YAML::Node& n, Scene& s) {
+  if (!n.IsSequence() || n.size() == 0)
+    r.fail("particles", "must be a non-empty list of {position, radius, material}", n);
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string key = fmt::format("particles[{}]", i);
+    r.allow_keys(n[i], key, {"position", "velocity", "radius", "material"});
+    ParticleSpec p;
+    p.position = r.vector3(r.child(n[i], key, "position"), key + ".position");
+    if (n[i]["velocity"])
+      p.velocity = r.vector3(n[i]["velocity"], key + ".velocity");
+    p.radius = positive(r, r.child(n[i], key, "radius"), key + ".radius");
+    const YAML::Node mat = r.child(n[i], key, "material");
+    const std::string name = r.text(mat, key + ".material");
+    p.material = -1;
+    for (std::size_t m = 0; m < s.materials.size(); ++m)
+      if (s.materials[m].name == name)
+        p.material = static_cast<int>(m);
+    if (p.material < 0)
+      r.fail(key + ".material", fmt::format("unknown material '{}'", name), mat);
+    s.particles.push_back(p);
+  }
+}
+
+void read_time_step(const YamlReader& r, const YAML::Node& n, Scene& s) {
+  r.allow_keys(n, "time_step", {"value", "fraction_of_collision_time", "rule"});
+  if (n.size() != 1)
+    r.fail("time_step", "must hold exactly one of value, fraction_of_collision_time, rule", n);
+  TimeStepSpec& t = s.time_step;
+  if (n["value"]) {
+    t.kind = TimeStepSpec::Kind::Value;
+    t.value = positive(r, n["value"], "time_step.value");
+  } else if (n["fraction_of_collision_time"]) {
+    t.kind = TimeStepSpec::Kind::FractionOfCollisionTime;
+    t.value = positive(r, n["fraction_of_collision_time"], "time_step.fraction_of_collision_time");
+  } else {
+    const std::string rule = r.text(n["rule"], "time_step.rule");
+    if (rule != "mfix")
+      r.fail("time_step.rule", fmt::format("unknown rule '{}' (known: mfix)", rule), n["rule"]);
+    t.kind = TimeStepSpec::Kind::MfixRule;
+  }
+}
+
+void read_outputs(const YamlReader& r, const YAML::Node& n, Scene& s) {
+  r.allow_keys(n, "outputs", {"trajectory_csv"});
+  if (const YAML::Node c = n["trajectory_csv"]) {
+    r.allow_keys(c, "outputs.trajectory_csv", {"file", "every_steps"});
+    TrajectoryCsvOutput out;
+    out.file = r.text(r.child(c, "outputs.trajectory_csv", "file"), "outputs.trajectory_csv.file");
+    if (c["every_steps"]) {
+      out.every_steps = r.integer(c["every_steps"], "outputs.trajectory_csv.every_steps");
+      if (out.every_steps < 1)
+        r.fail("outputs.trajectory_csv.every_steps", "must be >= 1", c["every_steps"]);
+    }
+    s.outputs.trajectory_csv = out;
+  }
+}
+
+Scene read_scene(const YamlReader& r, const YAML::Node& root) {
+  r.allow_keys(root, "",
+               {"gravity", "materials", "contact", "walls", "particles", "integrator", "time_step",
+                "end_time", "outputs"});
+  Scene s;
+  s.source = r.file();
+  if (root["gravity"])
+    s.gravity = r.vector3(root["gravity"], "gravity");
+  read_materials(r, r.child(root, "", "materials"), s);
+  read_contact(r, r.child(root, "", "contact"), s);
+  if (root["walls"])
+    read_walls(r, root["walls"], s);
+  read_particles(r, r.child(root, "", "particles"), s);
+  const YAML::Node integ = r.child(root, "", "integrator");
+  const std::string name = r.text(integ, "integrator");
+  const auto kind = integrator_from_string(name);
+  if (!kind)
+    r.fail("integrator",
+           fmt::format("unknown integrator '{}' (known: {})", name,
+                       fmt::join(integrator_names(), ", ")),
+           integ);
+  s.integrator = *kind;
+  read_time_step(r, r.child(root, "", "time_step"), s);
+  s.end_time = positive(r, r.child(root, "", "end_time"), "end_time");
+  if (root["outputs"])
+    read_outputs(r, root["outputs"], s);
+  validate_scene(s);
+  return s;
+}
+
+} // namespace
+
+void validate_scene(const Scene& s) {
+  const YamlReader r(s.source);
+  for (std::size_t i = 0; i < s.particles.size(); ++i) {
+    const ParticleSpec& p = s.particles[i];
+    for (const PlaneWall& w : s.walls) {
+      const double d = w.signed_distance(p.position);
+      const std::string key = fmt::format("particles[{}].position", i);
+      if (d < 0.0)
+        r.fail(key, fmt::format("centre is outside the walls (behind wall '{}')", w.name));
+      if (d < p.radius)
+        r.fail(key, fmt::format("overlaps wall '{}' at start (distance {} < radius {})", w.name, d,
+                                p.radius));
+    }
+  }
+  if (s.time_step.kind != TimeStepSpec::Kind::Value) {
+    const double dt = resolve_time_step(s);
+    if (!std::isfinite(dt))
+      r.fail("time_step", "the scene has no possible contact, so no collision time to take a "
+                          "fraction of: give time_step.value");
+  }
+  if (resolve_time_step(s) >= s.end_time)
+    r.fail("time_step", fmt::format("the step {} s is not shorter than end_time {} s",
+                                    resolve_time_step(s), s.end_time));
+}
+
+Scene parse_scene(const std::string& text, const std::string& source_name) {
+  const YamlReader r(source_name);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(source_name, "(syntax)", e.msg, e.mark.line);
+  }
+  if (!root.IsDefined() || root.IsNull())
+    r.fail("(document)", "the file is empty");
+  try {
+    return read_scene(r, root);
+  } catch (const YAML::Exception& e) {
+    // Anything yaml-cpp throws past the checks above still becomes a one-line error.
+    throw InputError(source_name, "(document)", e.msg, e.mark.line);
+  }
+}
+
+Scene load_scene(const std::string& path) {
+  const YAML::Node root = load_yaml_file(path);
+  try {
+    return read_scene(YamlReader(path), root);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path, "(document)", e.msg, e.mark.line);
+  }
+}
+
+} // namespace vdem

@@ -1,0 +1,58 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(vdem_unit_tests
+  test_analytic.cpp
+  test_damping.cpp
+  test_engine.cpp
+  test_integrators.cpp
+  test_registry.cpp
+  test_scene_yaml.cpp
+  test_walls.cpp)
+target_link_libraries(vdem_unit_tests PRIVATE vdem::verification GTest::gtest_main)
+target_compile_definitions(vdem_unit_tests PRIVATE VDEM_DATA_ROOT="${VDEM_DATA_ROOT}")
+gtest_discover_tests(vdem_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# The command line: bad scene files give one line on stderr and exit code 2; an unstable run
+# exits 3 and says so; a good scene runs.
+set(bad_dir "${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenes")
+set(bad_scenes
+  missing_end_time "end_time: missing required key"
+  negative_radius "particles\\[0\\]\\.radius: must be > 0"
+  negative_density "materials\\[0\\]\\.density: must be > 0"
+  negative_stiffness "contact\\.k_n: must be > 0"
+  restitution_above_one "contact\\.e_n: must be in \\(0, 1"
+  unknown_key "contact\\.friction: unknown key"
+  unknown_integrator "integrator: unknown integrator 'leapfrog'"
+  wrong_type "contact\\.k_n: must be a number"
+  overlaps_floor "particles\\[0\\]\\.position: overlaps wall 'z_min'"
+  outside_box "particles\\[0\\]\\.position: centre is outside the walls"
+  syntax_error ":[0-9]+: \\(syntax\\)")
+while(bad_scenes)
+  list(POP_FRONT bad_scenes name regex)
+  add_test(NAME cli.bad_scene.${name}
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:vdem>;run;${bad_dir}/${name}.yaml"
+            -DEXPECT_CODE=2 "-DEXPECT_STDERR=${name}\\.yaml.*${regex}" -DONE_LINE=ON
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
+  set_tests_properties(cli.bad_scene.${name} PROPERTIES LABELS unit)
+endwhile()
+
+add_test(NAME cli.unreadable_scene
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:vdem>;run;${bad_dir}/no_such_file.yaml"
+          -DEXPECT_CODE=2 "-DEXPECT_STDERR=no_such_file\\.yaml: \\(file\\): cannot be opened"
+          -DONE_LINE=ON -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
+add_test(NAME cli.unstable_run_exits_3
+  COMMAND ${CMAKE_COMMAND}
+          "-DCOMMAND=$<TARGET_FILE:vdem>;run;${CMAKE_CURRENT_SOURCE_DIR}/data/tunnelling.yaml"
+          -DEXPECT_CODE=3 "-DEXPECT_STDERR=unstable run at t = .*crossed a wall" -DONE_LINE=ON
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
+add_test(NAME cli.unknown_case
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:vdem>;verify;DEM99" -DEXPECT_CODE=2
+          "-DEXPECT_STDERR=unknown case 'DEM99'" -DONE_LINE=ON
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
+add_test(NAME cli.run_good_scene
+  COMMAND ${CMAKE_COMMAND}
+          "-DCOMMAND=$<TARGET_FILE:vdem>;run;${CMAKE_CURRENT_SOURCE_DIR}/data/good_scene.yaml"
+          -DEXPECT_CODE=0 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
+set_tests_properties(cli.unreadable_scene cli.unstable_run_exits_3 cli.unknown_case
+                     cli.run_good_scene PROPERTIES LABELS unit)

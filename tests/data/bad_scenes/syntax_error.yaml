@@ -1,0 +1,2 @@
+materials:
+  - {name: a, density: [1

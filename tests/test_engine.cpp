@@ -1,0 +1,116 @@
+// Composition and the step loop: what a scene declares is what is built; pair forces obey
+// Newton's third law; a run that goes unstable stops with a message that says why.
+#include "core/simulation.hpp"
+#include "io/scene_yaml.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+using namespace vdem;
+
+namespace {
+
+const char* kBounce = R"(gravity: [0, 0, -9.81]
+materials: [{name: m, density: 2600}]
+contact: {k_n: 5.0e6, e_n: 0.9}
+walls: [{box: {min: [0, 0, 0], max: [1, 1, 1]}}]
+particles: [{position: [0.5, 0.5, 0.5], radius: 0.1, material: m}]
+integrator: velocity_verlet
+time_step: {value: 1.0e-5}
+end_time: 1.0
+)";
+
+// Two spheres flying at each other without gravity or walls.
+const char* kPair = R"(materials: [{name: m, density: 2500}]
+contact: {k_n: 1.0e4, e_n: 0.7}
+particles:
+  - {position: [0, 0, 0], velocity: [1, 0.2, 0], radius: 0.01, material: m}
+  - {position: [0.05, 0.003, 0], velocity: [-0.5, 0, 0.1], radius: 0.015, material: m}
+integrator: symplectic_euler
+time_step: {fraction_of_collision_time: 0.01}
+end_time: 0.1
+)";
+
+Vec3 momentum(const Particles& p) {
+  Vec3 m = Vec3::Zero();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    m += p.mass[i] * p.velocity[i];
+  return m;
+}
+
+} // namespace
+
+TEST(Compose, OneParticleSceneBuildsNoPairLoop) {
+  const Simulation sim = compose(parse_scene(kBounce, "bounce"));
+  EXPECT_TRUE((std::holds_alternative<Engine<VelocityVerlet, LsdForces<false>>>(sim)));
+}
+
+TEST(Compose, TwoParticleSceneBuildsThePairLoop) {
+  const Simulation sim = compose(parse_scene(kPair, "pair"));
+  EXPECT_TRUE((std::holds_alternative<Engine<SymplecticEuler, LsdForces<true>>>(sim)));
+}
+
+TEST(PairContact, NewtonsThirdLawAndMomentumToRoundOff) {
+  Simulation sim = compose(parse_scene(kPair, "pair"));
+  std::visit(
+      [](auto& e) {
+        const Vec3 p0 = momentum(e.particles());
+        bool touched = false;
+        e.run(0.1, [&](const auto& en) {
+          const Particles& p = en.particles();
+          if (p.contacts[0] > 0) {
+            touched = true;
+            // Force computed once and applied to both: the sum is exactly zero.
+            EXPECT_EQ((p.force[0] + p.force[1]).norm(), 0.0);
+          }
+          return true;
+        });
+        EXPECT_TRUE(touched);
+        EXPECT_LT((momentum(e.particles()) - p0).norm(), 1e-15 * p0.norm() * 1e3);
+        // They collided and separated: the relative velocity along x has reversed.
+        EXPECT_GT(e.particles().velocity[1].x(), e.particles().velocity[0].x());
+      },
+      sim);
+}
+
+TEST(Instability, ParticlePassingThroughTheFloorStopsTheRun) {
+  // tests/data/tunnelling.yaml: 1.5 radii per step against a soft floor.
+  const Scene s = load_scene(VDEM_DATA_ROOT "/tests/data/tunnelling.yaml");
+  Simulation sim = compose(s);
+  try {
+    std::visit([](auto& e) { e.run(1.0); }, sim);
+    FAIL() << "no instability reported";
+  } catch (const InstabilityError& e) {
+    EXPECT_NE(std::string(e.what()).find("crossed a wall"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Instability, EnergyBlowUpStopsTheRun) {
+  // MFIX's Adams-Bashforth on an undamped contact at omega0 dt = 0.4 pi grows by ~30 % per step
+  // (references.md section 4). Released just above the floor, the energy passes the bound long
+  // before the overlap reaches the radius.
+  Scene s = parse_scene(kBounce, "bounce");
+  s.particles[0].position.z() = 0.1001;
+  s.contact.e_n = s.contact.e_n_wall = 1.0;
+  s.integrator = IntegratorKind::AdamsBashforthMfix;
+  s.time_step = {TimeStepSpec::Kind::FractionOfCollisionTime, 0.4};
+  Simulation sim = compose(s);
+  try {
+    std::visit([](auto& e) { e.run(10.0); }, sim);
+    FAIL() << "no instability reported";
+  } catch (const InstabilityError& e) {
+    EXPECT_NE(std::string(e.what()).find("energy blow-up"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Engine, StableBounceRunsToTheEnd) {
+  Simulation sim = compose(parse_scene(kBounce, "bounce"));
+  std::visit(
+      [](auto& e) {
+        e.run(1.0);
+        EXPECT_EQ(e.steps(), 100000);
+        EXPECT_NEAR(e.time(), 1.0, 1e-12);
+      },
+      sim);
+}

@@ -1,0 +1,98 @@
+// Each integrator against problems with known solutions: free fall (constant acceleration), the
+// harmonic oscillator (smooth, conservative) and the damped oscillator (velocity-dependent force,
+// which is what a dashpot is).
+#include "integrators/integrators.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace vdem;
+
+namespace {
+
+Particles one_particle(double x0, double v0) {
+  Particles p;
+  p.add(Vec3(x0, 0, 0), Vec3(v0, 0, 0), 0.1, 1000.0, 0, 0);
+  return p;
+}
+
+// x'' = -w^2 x - 2 b x' from x = 1, v = 0; returns the position error at t_end.
+template <class Integrator> double oscillator_error(double w, double b, double dt, double t_end) {
+  Particles p = one_particle(1.0, 0.0);
+  const auto evaluate = [&] {
+    p.acceleration[0] = Vec3(-w * w * p.position[0].x() - 2.0 * b * p.velocity[0].x(), 0, 0);
+  };
+  evaluate();
+  Integrator integ;
+  const long n = std::lround(t_end / dt);
+  for (long i = 0; i < n; ++i)
+    integ.step(p, dt, evaluate);
+  const double wd = std::sqrt(w * w - b * b);
+  const double exact =
+      std::exp(-b * t_end) * (std::cos(wd * t_end) + b / wd * std::sin(wd * t_end));
+  return std::abs(p.position[0].x() - exact);
+}
+
+template <class Integrator> double observed_order(double b) {
+  const double e1 = oscillator_error<Integrator>(2.0, b, 1e-3, 2.0);
+  const double e2 = oscillator_error<Integrator>(2.0, b, 5e-4, 2.0);
+  return std::log2(e1 / e2);
+}
+
+template <class Integrator> Particles free_fall(double dt, long steps) {
+  Particles p = one_particle(10.0, 3.0);
+  const auto evaluate = [&] { p.acceleration[0] = Vec3(-9.81, 0, 0); };
+  evaluate();
+  Integrator integ;
+  for (long i = 0; i < steps; ++i)
+    integ.step(p, dt, evaluate);
+  return p;
+}
+
+} // namespace
+
+TEST(SymplecticEuler, FirstOrderOnTheOscillator) {
+  EXPECT_NEAR(observed_order<SymplecticEuler>(0.0), 1.0, 0.1);
+  EXPECT_NEAR(observed_order<SymplecticEuler>(0.3), 1.0, 0.1);
+}
+
+TEST(VelocityVerlet, SecondOrderWithoutDampingFirstOrderWithIt) {
+  EXPECT_NEAR(observed_order<VelocityVerlet>(0.0), 2.0, 0.1);
+  // The force sees the half-step velocity (as in LAMMPS): first order once it depends on v.
+  EXPECT_NEAR(observed_order<VelocityVerlet>(0.3), 1.0, 0.1);
+}
+
+TEST(AdamsBashforthMfix, SecondOrderWithAndWithoutDamping) {
+  EXPECT_NEAR(observed_order<AdamsBashforthMfix>(0.0), 2.0, 0.15);
+  EXPECT_NEAR(observed_order<AdamsBashforthMfix>(0.3), 2.0, 0.15);
+}
+
+TEST(Integrators, FreeFallExactForVerletAndAdamsBashforth) {
+  // Constant acceleration: x(t) = 10 + 3 t - g t^2 / 2, v = 3 - g t, at t = 0.5 s.
+  const double t = 0.5, x = 10.0 + 3.0 * t - 0.5 * 9.81 * t * t, v = 3.0 - 9.81 * t;
+  for (const Particles& p :
+       {free_fall<VelocityVerlet>(1e-2, 50), free_fall<AdamsBashforthMfix>(1e-2, 50)}) {
+    EXPECT_NEAR(p.position[0].x(), x, 1e-12);
+    EXPECT_NEAR(p.velocity[0].x(), v, 1e-12);
+  }
+  // Symplectic Euler: velocity exact, position off by g t dt / 2 (first order).
+  const Particles se = free_fall<SymplecticEuler>(1e-2, 50);
+  EXPECT_NEAR(se.velocity[0].x(), v, 1e-12);
+  EXPECT_NEAR(se.position[0].x(), x - 0.5 * 9.81 * t * 1e-2, 1e-12);
+}
+
+TEST(VelocityVerlet, KeepsOscillatorEnergyBounded) {
+  // Symplectic: after 1000 periods at w dt = 0.1 the amplitude stays within O((w dt)^2).
+  Particles p = one_particle(1.0, 0.0);
+  const auto evaluate = [&] { p.acceleration[0] = -p.position[0]; };
+  evaluate();
+  VelocityVerlet vv;
+  double max_energy = 0.0;
+  for (int i = 0; i < 62832; ++i) {
+    vv.step(p, 0.1, evaluate);
+    max_energy =
+        std::max(max_energy, 0.5 * (p.position[0].squaredNorm() + p.velocity[0].squaredNorm()));
+  }
+  EXPECT_LT(std::abs(max_energy - 0.5), 0.5 * 0.01);
+}

@@ -1,0 +1,10 @@
+add_library(vdem_verification
+  analytic/bounce.cpp
+  harness/registry.cpp
+  harness/runner.cpp
+  cases/all_cases.cpp
+  cases/dem02_bouncing_particle/dem02.cpp)
+add_library(vdem::verification ALIAS vdem_verification)
+target_include_directories(vdem_verification PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cases)
+target_link_libraries(vdem_verification PUBLIC vdem::framework)

@@ -1,0 +1,123 @@
+#include "harness/runner.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+
+namespace vdem::verification {
+
+namespace {
+
+std::string verdict(bool passed) {
+  return passed ? "PASS" : "FAIL";
+}
+
+void print_checks(const std::vector<Check>& checks, std::FILE* out) {
+  for (const Check& k : checks) {
+    fmt::print(out, "  [{}] {}: {:.4g} (limit {:.4g})", verdict(k.passed), k.what, k.measured,
+               k.limit);
+    if (!k.note.empty())
+      fmt::print(out, "  -- {}", k.note);
+    fmt::print(out, "\n");
+  }
+}
+
+} // namespace
+
+void print_point(const Case& c, const PointResult& r, std::FILE* out) {
+  fmt::print(out, "\n{} {}  ({}, dt = {:.4g} s, {} steps, {:.3f} s wall, {:.1f} ns/step)\n",
+             c.name(), r.point.label, r.stats.integrator, r.stats.dt, r.stats.steps,
+             r.stats.wall_seconds,
+             r.stats.steps ? 1e9 * r.stats.wall_seconds / static_cast<double>(r.stats.steps) : 0.0);
+  std::vector<std::size_t> width;
+  for (const std::string& col : r.table.columns)
+    width.push_back(std::max<std::size_t>(col.size(), 12));
+  for (std::size_t j = 0; j < r.table.columns.size(); ++j)
+    fmt::print(out, "{:>{}} ", r.table.columns[j], width[j]);
+  fmt::print(out, "\n");
+  for (const auto& row : r.table.rows) {
+    for (std::size_t j = 0; j < row.size(); ++j)
+      fmt::print(out, "{:>{}.8g} ", row[j], width[j]);
+    fmt::print(out, "\n");
+  }
+  print_checks(r.checks, out);
+  fmt::print(out, "  verdict {} {}: {}\n", c.name(), r.point.label, verdict(r.passed()));
+}
+
+void write_csv(const std::string& path, const Case& c, const std::string& variant,
+               const SweepResult& result) {
+  const auto parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty())
+    std::filesystem::create_directories(parent);
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f)
+    throw std::runtime_error(
+        fmt::format("{}: cannot be created for writing: {}", path, std::strerror(errno)));
+  bool header = false;
+  for (const PointResult& r : result.points) {
+    if (!header) {
+      fmt::print(f, "case,variant,point");
+      for (const auto& [key, value] : r.point.values)
+        fmt::print(f, ",{}", key);
+      for (const std::string& col : r.table.columns)
+        fmt::print(f, ",{}", col);
+      fmt::print(f, ",point_verdict\n");
+      header = true;
+    }
+    for (const auto& row : r.table.rows) {
+      fmt::print(f, "{},{},{}", c.name(), variant, r.point.label);
+      for (const auto& [key, value] : r.point.values)
+        fmt::print(f, ",{:.10g}", value);
+      for (double v : row)
+        fmt::print(f, ",{:.12g}", v);
+      fmt::print(f, ",{}\n", verdict(r.passed()));
+    }
+  }
+  std::fclose(f);
+}
+
+SweepResult run_case(const Case& c, const RunOptions& options, std::FILE* out) {
+  const std::vector<std::string> variants = c.variants();
+  const std::string variant = options.variant.empty() ? variants.front() : options.variant;
+  if (std::find(variants.begin(), variants.end(), variant) == variants.end())
+    throw std::invalid_argument(fmt::format("case {} has no variant '{}'", c.name(), variant));
+  std::vector<Point> points = c.points(variant);
+  if (options.point) {
+    std::erase_if(points, [&](const Point& p) { return p.label != *options.point; });
+    if (points.empty())
+      throw std::invalid_argument(
+          fmt::format("case {} (variant {}) has no point '{}'", c.name(), variant, *options.point));
+  }
+  fmt::print(out, "{} [{}]: {}\n  source: {}\n  tolerances: {}\n", c.name(), variant,
+             c.requirement(), c.source(), c.tolerances());
+  SweepResult result;
+  for (const Point& p : points) {
+    result.points.push_back(c.run(p, variant));
+    print_point(c, result.points.back(), out);
+  }
+  if (options.sweep_checks && !options.point) {
+    result.sweep_checks = c.sweep_checks(result.points, variant);
+    if (!result.sweep_checks.empty()) {
+      fmt::print(out, "\nchecks across the sweep:\n");
+      print_checks(result.sweep_checks, out);
+    }
+  }
+  int failed = 0;
+  for (const PointResult& r : result.points)
+    failed += r.passed() ? 0 : 1;
+  fmt::print(out, "\n{} [{}]: {} of {} points pass{}; verdict {}\n", c.name(), variant,
+             result.points.size() - failed, result.points.size(),
+             result.sweep_checks.empty() ? "" : ", with the checks across the sweep",
+             verdict(result.passed()));
+  if (options.csv_path) {
+    write_csv(*options.csv_path, c, variant, result);
+    fmt::print(out, "CSV written to {}\n", *options.csv_path);
+  }
+  return result;
+}
+
+} // namespace vdem::verification

@@ -1,0 +1,26 @@
+#pragma once
+// Runs the points of a case and reports them: a readable table per point on a stream, the same
+// numbers as CSV, and a verdict line per check.
+#include "harness/case.hpp"
+
+#include <cstdio>
+#include <optional>
+#include <string>
+
+namespace vdem::verification {
+
+struct RunOptions {
+  std::string variant;                 // empty: the case's default
+  std::optional<std::string> point;    // only this point label
+  std::optional<std::string> csv_path; // write every row of every point here
+  bool sweep_checks = true;            // run the checks across points (needs the whole sweep)
+};
+
+// Throws std::invalid_argument for an unknown variant or point label.
+SweepResult run_case(const Case& c, const RunOptions& options, std::FILE* out);
+
+void print_point(const Case& c, const PointResult& r, std::FILE* out);
+void write_csv(const std::string& path, const Case& c, const std::string& variant,
+               const SweepResult& result);
+
+} // namespace vdem::verification

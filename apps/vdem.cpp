@@ -2,13 +2,14 @@
 #include "core/simulation.hpp"
 #include "harness/registry.hpp"
 #include "harness/runner.hpp"
+#include "io/scene_outputs.hpp"
 #include "io/scene_yaml.hpp"
-#include "io/trajectory_csv.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -73,37 +74,49 @@ template <class Engine> void print_summary(const Engine& e, double seconds) {
                p.velocity[i].y(), p.velocity[i].z());
 }
 
+volatile std::sig_atomic_t g_interrupted = 0;
+extern "C" void on_interrupt(int) {
+  g_interrupted = 1;
+}
+
 int run_scene(const std::string& file, const std::optional<std::string>& output_dir) {
-  Scene scene = load_scene(file);
+  const Scene scene = load_scene(file);
   Simulation sim = compose(scene);
-  std::optional<TrajectoryCsvWriter> trajectory;
-  long every = 1;
-  if (scene.outputs.trajectory_csv) {
-    std::filesystem::path f = scene.outputs.trajectory_csv->file;
-    if (output_dir)
-      f = std::filesystem::path(*output_dir) / f.filename();
-    trajectory.emplace(f.string());
-    every = scene.outputs.trajectory_csv->every_steps;
-    fmt::print("trajectory: {} (every {} steps)\n", f.string(), every);
-  }
   const auto start = std::chrono::steady_clock::now();
+  const auto seconds = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  if (!scene.outputs.any()) { // nothing to write: no output work at all
+    std::visit(
+        [&](auto& engine) {
+          engine.run(scene.end_time);
+          print_summary(engine, seconds());
+        },
+        sim);
+    return 0;
+  }
+  SceneOutputs outputs(scene, resolve_time_step(scene), output_dir);
+  fmt::print("{}", outputs.describe());
+  // Ctrl-C stops the run between steps, so every frame listed in the .pvd is whole.
+  std::signal(SIGINT, on_interrupt);
+  bool interrupted = false;
   std::visit(
       [&](auto& engine) {
-        if (trajectory) {
-          trajectory->write(engine.time(), engine.particles());
-          engine.run(scene.end_time, [&](const auto& e) {
-            if (e.steps() % every == 0)
-              trajectory->write(e.time(), e.particles());
-            return true;
-          });
-        } else {
-          engine.run(scene.end_time);
-        }
-        print_summary(
-            engine,
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        outputs.observe(0, engine.time(), engine.particles());
+        engine.run(scene.end_time, [&](const auto& e) {
+          outputs.observe(e.steps(), e.time(), e.particles());
+          interrupted = g_interrupted != 0;
+          return !interrupted;
+        });
+        print_summary(engine, seconds());
       },
       sim);
+  if (const VtkSeriesWriter* vtk = outputs.vtk())
+    fmt::print("{} VTK frames in {}\n", vtk->frames_written(), vtk->collection_path());
+  if (interrupted) {
+    fmt::print(stderr, "interrupted: the run stopped early; the outputs hold every frame so far\n");
+    return 130;
+  }
   return 0;
 }
 

@@ -3,7 +3,9 @@ add_library(vdem_framework
   forces/linear_spring_dashpot.cpp
   io/scene_yaml.cpp
   io/trajectory_csv.cpp
-  io/yaml_reader.cpp)
+  io/yaml_reader.cpp
+  io/scene_outputs.cpp
+  io/vtk_output.cpp)
 add_library(vdem::framework ALIAS vdem_framework)
 target_include_directories(vdem_framework PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vdem_framework PUBLIC Eigen3::Eigen fmt::fmt yaml-cpp)
+target_link_libraries(vdem_framework PUBLIC Eigen3::Eigen fmt::fmt yaml-cpp PRIVATE ParaViewVTK::IO)

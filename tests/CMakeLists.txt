@@ -8,8 +8,9 @@ add_executable(vdem_unit_tests
   test_integrators.cpp
   test_registry.cpp
   test_scene_yaml.cpp
+  test_vtk_output.cpp
   test_walls.cpp)
-target_link_libraries(vdem_unit_tests PRIVATE vdem::verification GTest::gtest_main)
+target_link_libraries(vdem_unit_tests PRIVATE vdem::verification ParaViewVTK::IO GTest::gtest_main)
 target_compile_definitions(vdem_unit_tests PRIVATE VDEM_DATA_ROOT="${VDEM_DATA_ROOT}")
 gtest_discover_tests(vdem_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
@@ -56,3 +57,15 @@ add_test(NAME cli.run_good_scene
           -DEXPECT_CODE=0 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
 set_tests_properties(cli.unreadable_scene cli.unstable_run_exits_3 cli.unknown_case
                      cli.run_good_scene PROPERTIES LABELS unit)
+
+add_test(NAME cli.interrupt_keeps_series_whole
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt_keeps_series_whole.sh $<TARGET_FILE:vdem>
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/long_run.yaml ${CMAKE_CURRENT_BINARY_DIR}/interrupt)
+set_tests_properties(cli.interrupt_keeps_series_whole PROPERTIES LABELS unit TIMEOUT 60)
+
+# ParaView itself opens what we write (label paraview; skipped, not passed, without ParaView).
+add_test(NAME paraview.pvbatch_round_trip
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paraview/pvbatch_round_trip.sh $<TARGET_FILE:vdem>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/paraview)
+set_tests_properties(paraview.pvbatch_round_trip PROPERTIES LABELS paraview SKIP_RETURN_CODE 77
+                     TIMEOUT 300)

@@ -10,6 +10,9 @@ packages=(
   libcli11-dev              # command-line parsing
   libgtest-dev              # unit tests
   python3-matplotlib        # plots
+  paraview-dev              # VTK (ParaView's build of it) for writing .vtp/.pvd
+  paraview python3-paraview # ParaView and pvbatch, to open and render what we write
+  xvfb xauth                # headless rendering: xvfb-run pvbatch ...
 )
 
 missing=()
@@ -24,4 +27,6 @@ sudo=""
 if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
 echo "install-deps: installing ${missing[*]}"
 $sudo apt-get update -qq
-DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+# Debian's libvtk9-dev cannot be installed beside python3-paraview (its python3-vtk9
+# conflicts); vdem builds against the VTK that paraview-dev ships instead.
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}"

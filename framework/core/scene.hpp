@@ -48,13 +48,29 @@ struct TimeStepSpec {
   double value = 0.0;
 };
 
+// When an output writes a frame: every N steps, or every given interval of simulated time.
+struct Cadence {
+  long every_steps = 0;    // > 0: every N steps
+  double every_time = 0.0; // > 0: at the first step at or past each multiple of this, s
+};
+
+enum class VtkEncoding { Binary, Ascii }; // Binary: appended raw data, zlib-compressed
+
+struct VtkOutput {
+  std::string folder; // holds particles.pvd, particles_NNNNNN.vtp, walls.vtp
+  Cadence cadence;
+  VtkEncoding encoding = VtkEncoding::Binary;
+};
+
 struct TrajectoryCsvOutput {
   std::string file;
-  long every_steps = 1;
+  Cadence cadence;
 };
 
 struct Outputs {
+  std::optional<VtkOutput> vtk;
   std::optional<TrajectoryCsvOutput> trajectory_csv;
+  bool any() const { return vtk || trajectory_csv; }
 };
 
 struct Scene {

@@ -137,17 +137,48 @@ void read_time_step(const YamlReader& r, const YAML::Node& n, Scene& s) {
   }
 }
 
+Cadence read_cadence(const YamlReader& r, const YAML::Node& n, const std::string& key) {
+  Cadence c;
+  if (n["every_steps"] && n["every_time"])
+    r.fail(key, "give one of every_steps and every_time, not both", n);
+  if (n["every_steps"]) {
+    c.every_steps = r.integer(n["every_steps"], key + ".every_steps");
+    if (c.every_steps < 1)
+      r.fail(key + ".every_steps", "must be >= 1", n["every_steps"]);
+  } else if (n["every_time"]) {
+    c.every_time = positive(r, n["every_time"], key + ".every_time");
+  } else {
+    r.fail(key, "missing required key: every_steps or every_time", n);
+  }
+  return c;
+}
+
 void read_outputs(const YamlReader& r, const YAML::Node& n, Scene& s) {
-  r.allow_keys(n, "outputs", {"trajectory_csv"});
-  if (const YAML::Node c = n["trajectory_csv"]) {
-    r.allow_keys(c, "outputs.trajectory_csv", {"file", "every_steps"});
-    TrajectoryCsvOutput out;
-    out.file = r.text(r.child(c, "outputs.trajectory_csv", "file"), "outputs.trajectory_csv.file");
-    if (c["every_steps"]) {
-      out.every_steps = r.integer(c["every_steps"], "outputs.trajectory_csv.every_steps");
-      if (out.every_steps < 1)
-        r.fail("outputs.trajectory_csv.every_steps", "must be >= 1", c["every_steps"]);
+  r.allow_keys(n, "outputs", {"vtk", "trajectory_csv"});
+  if (const YAML::Node v = n["vtk"]) {
+    const std::string key = "outputs.vtk";
+    r.allow_keys(v, key, {"folder", "every_steps", "every_time", "format"});
+    VtkOutput out;
+    out.folder = r.text(r.child(v, key, "folder"), key + ".folder");
+    out.cadence = read_cadence(r, v, key);
+    if (v["format"]) {
+      const std::string f = r.text(v["format"], key + ".format");
+      if (f == "binary")
+        out.encoding = VtkEncoding::Binary;
+      else if (f == "ascii")
+        out.encoding = VtkEncoding::Ascii;
+      else
+        r.fail(key + ".format", fmt::format("must be 'binary' or 'ascii', got '{}'", f),
+               v["format"]);
     }
+    s.outputs.vtk = out;
+  }
+  if (const YAML::Node c = n["trajectory_csv"]) {
+    const std::string key = "outputs.trajectory_csv";
+    r.allow_keys(c, key, {"file", "every_steps", "every_time"});
+    TrajectoryCsvOutput out;
+    out.file = r.text(r.child(c, key, "file"), key + ".file");
+    out.cadence = read_cadence(r, c, key);
     s.outputs.trajectory_csv = out;
   }
 }

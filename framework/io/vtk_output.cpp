@@ -1,0 +1,241 @@
+#include "io/vtk_output.hpp"
+
+#include <Eigen/Geometry>
+#include <fmt/format.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIndent.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkXMLDataElement.h>
+#include <vtkXMLPolyDataWriter.h>
+#include <vtkXMLUtilities.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <stdexcept>
+
+namespace fs = std::filesystem;
+
+namespace vdem {
+
+namespace {
+
+vtkNew<vtkDoubleArray> vector_array(const char* name, const std::vector<Vec3>& v) {
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->SetNumberOfComponents(3);
+  a->SetNumberOfTuples(static_cast<vtkIdType>(v.size()));
+  for (std::size_t i = 0; i < v.size(); ++i)
+    a->SetTuple3(static_cast<vtkIdType>(i), v[i].x(), v[i].y(), v[i].z());
+  return a;
+}
+
+// Writes to path via a temporary file and a rename, so a reader never sees half a file.
+void write_polydata(vtkPolyData* data, const fs::path& path, VtkEncoding encoding) {
+  const fs::path tmp = path.string() + ".part";
+  vtkNew<vtkXMLPolyDataWriter> w;
+  w->SetFileName(tmp.c_str());
+  w->SetInputData(data);
+  if (encoding == VtkEncoding::Ascii) {
+    w->SetDataModeToAscii();
+  } else {
+    w->SetDataModeToAppended();
+    w->EncodeAppendedDataOff();
+    w->SetCompressorTypeToZLib();
+  }
+  if (w->Write() != 1)
+    throw std::runtime_error(fmt::format("{}: VTK could not write the file", tmp.string()));
+  fs::rename(tmp, path);
+}
+
+} // namespace
+
+VtkSeriesWriter::VtkSeriesWriter(std::string folder, VtkEncoding encoding, std::string basename)
+    : folder_(std::move(folder)), encoding_(encoding), basename_(std::move(basename)) {
+  std::error_code ec;
+  fs::create_directories(folder_, ec);
+  if (ec || !fs::is_directory(folder_))
+    throw std::runtime_error(
+        fmt::format("{}: cannot create the output folder: {}", folder_, ec.message()));
+}
+
+std::string VtkSeriesWriter::collection_path() const {
+  return (fs::path(folder_) / (basename_ + ".pvd")).string();
+}
+
+void VtkSeriesWriter::write_frame(double time, const Particles& p) {
+  const auto n = static_cast<vtkIdType>(p.size());
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  vtkNew<vtkCellArray> verts; // one vertex cell per particle, so the points render as is
+  for (vtkIdType i = 0; i < n; ++i) {
+    const Vec3& x = p.position[static_cast<std::size_t>(i)];
+    points->SetPoint(i, x.x(), x.y(), x.z());
+    verts->InsertNextCell(1, &i);
+  }
+  vtkNew<vtkPolyData> data;
+  data->SetPoints(points);
+  data->SetVerts(verts);
+
+  vtkNew<vtkDoubleArray> radius, speed;
+  radius->SetName("radius");
+  speed->SetName("speed");
+  vtkNew<vtkIntArray> id, contacts;
+  id->SetName("id");
+  contacts->SetName("contact_count");
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    radius->InsertNextValue(p.radius[i]);
+    speed->InsertNextValue(p.velocity[i].norm());
+    id->InsertNextValue(p.id[i]);
+    contacts->InsertNextValue(p.contacts[i]);
+  }
+  vtkPointData* pd = data->GetPointData();
+  pd->AddArray(radius);
+  pd->AddArray(vector_array("velocity", p.velocity));
+  pd->AddArray(speed);
+  pd->AddArray(vector_array("force", p.force));
+  pd->AddArray(id);
+  pd->AddArray(contacts);
+  pd->SetActiveScalars("speed");
+  vtkNew<vtkDoubleArray> t;
+  t->SetName("TimeValue"); // the frame's time, also inside the file itself
+  t->InsertNextValue(time);
+  data->GetFieldData()->AddArray(t);
+
+  const std::string name = fmt::format("{}_{:06d}.vtp", basename_, frames_.size());
+  write_polydata(data, fs::path(folder_) / name, encoding_);
+  frames_.emplace_back(time, name);
+  write_collection();
+}
+
+void VtkSeriesWriter::write_collection() const {
+  vtkNew<vtkXMLDataElement> root;
+  root->SetName("VTKFile");
+  root->SetAttribute("type", "Collection");
+  root->SetAttribute("version", "0.1");
+  root->SetAttribute("byte_order", "LittleEndian");
+  vtkNew<vtkXMLDataElement> collection;
+  collection->SetName("Collection");
+  for (const auto& [time, file] : frames_) {
+    vtkNew<vtkXMLDataElement> ds;
+    ds->SetName("DataSet");
+    ds->SetAttribute("timestep", fmt::format("{:.17g}", time).c_str());
+    ds->SetAttribute("group", "");
+    ds->SetAttribute("part", "0");
+    ds->SetAttribute("file", file.c_str());
+    collection->AddNestedElement(ds);
+  }
+  root->AddNestedElement(collection);
+  const fs::path path = collection_path();
+  const fs::path tmp = path.string() + ".part";
+  {
+    std::ofstream out(tmp);
+    vtkIndent indent; // one element a line, so people can read it
+    vtkXMLUtilities::FlattenElement(root, out, &indent, 0);
+    out << "\n";
+    if (!out)
+      throw std::runtime_error(fmt::format("{}: cannot be written", tmp.string()));
+  }
+  fs::rename(tmp, path);
+}
+
+std::vector<Vec3> clip_plane_to_box(const PlaneWall& wall, const Vec3& lo, const Vec3& hi) {
+  // Corners of the box, and the signed distance of each from the plane.
+  std::array<Vec3, 8> c;
+  std::array<double, 8> d;
+  for (int i = 0; i < 8; ++i) {
+    c[i] = Vec3(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
+    d[i] = wall.signed_distance(c[i]);
+  }
+  std::vector<Vec3> pts;
+  for (int i = 0; i < 8; ++i) {
+    for (int bit : {1, 2, 4}) {
+      const int j = i | bit;
+      if (j == i)
+        continue;
+      if ((d[i] <= 0.0) != (d[j] <= 0.0)) { // the edge crosses the plane
+        const double s = d[i] / (d[i] - d[j]);
+        pts.push_back(c[i] + s * (c[j] - c[i]));
+      }
+    }
+  }
+  if (pts.size() < 3)
+    return {};
+  Vec3 centre = Vec3::Zero();
+  for (const Vec3& q : pts)
+    centre += q;
+  centre /= static_cast<double>(pts.size());
+  // Order by angle around the centre, in a basis of the plane.
+  const Vec3 u = wall.normal.unitOrthogonal(), v = wall.normal.cross(u);
+  std::sort(pts.begin(), pts.end(), [&](const Vec3& a, const Vec3& b) {
+    return std::atan2((a - centre).dot(v), (a - centre).dot(u)) <
+           std::atan2((b - centre).dot(v), (b - centre).dot(u));
+  });
+  return pts;
+}
+
+void VtkSeriesWriter::write_walls(const std::vector<PlaneWall>& walls, const Particles& p) {
+  // The box to draw in: the particles with a margin of a few radii, reaching every wall; along
+  // an axis-aligned wall's normal it stops at that wall, so the faces of a box are drawn exactly.
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max()), hi = -lo;
+  double r_max = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    lo = lo.cwiseMin(p.position[i]);
+    hi = hi.cwiseMax(p.position[i]);
+    r_max = std::max(r_max, p.radius[i]);
+  }
+  for (const PlaneWall& w : walls) {
+    lo = lo.cwiseMin(w.point);
+    hi = hi.cwiseMax(w.point);
+  }
+  if (p.size() == 0 && walls.empty())
+    return;
+  const double margin = r_max > 0.0 ? 3.0 * r_max : 1.0;
+  lo.array() -= margin;
+  hi.array() += margin;
+  for (const PlaneWall& w : walls) {
+    for (int axis = 0; axis < 3; ++axis) {
+      if (w.normal[axis] > 1.0 - 1e-12)
+        lo[axis] = w.point[axis];
+      else if (w.normal[axis] < -1.0 + 1e-12)
+        hi[axis] = w.point[axis];
+    }
+  }
+  // A tiny pad keeps a box face from lying exactly on the clipping box's edges.
+  const double pad = 1e-9 * (hi - lo).norm();
+  lo.array() -= pad;
+  hi.array() += pad;
+
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> polys;
+  vtkNew<vtkIntArray> index;
+  index->SetName("wall_index");
+  for (std::size_t k = 0; k < walls.size(); ++k) {
+    const std::vector<Vec3> poly = clip_plane_to_box(walls[k], lo, hi);
+    if (poly.empty())
+      continue;
+    polys->InsertNextCell(static_cast<vtkIdType>(poly.size()));
+    for (const Vec3& q : poly)
+      polys->InsertCellPoint(points->InsertNextPoint(q.x(), q.y(), q.z()));
+    index->InsertNextValue(static_cast<int>(k));
+  }
+  vtkNew<vtkPolyData> data;
+  data->SetPoints(points);
+  data->SetPolys(polys);
+  data->GetCellData()->AddArray(index);
+  write_polydata(data, fs::path(folder_) / "walls.vtp", encoding_);
+}
+
+} // namespace vdem

@@ -1,0 +1,43 @@
+#pragma once
+// ParaView output through the VTK library: one .vtp of the particles per frame, a .pvd collection
+// of the frames with their simulated times (so ParaView opens the series as one time-aware
+// source), and the walls as polygons in walls.vtp. Each frame is written to a temporary name and
+// renamed, and the collection is rewritten (also by rename) after every frame, so a run that
+// stops early leaves a .pvd whose every listed frame exists and is whole.
+#include "core/particles.hpp"
+#include "core/scene.hpp"
+#include "walls/plane.hpp"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace vdem {
+
+class VtkSeriesWriter {
+public:
+  // Creates the folder; throws std::runtime_error naming it if that fails.
+  VtkSeriesWriter(std::string folder, VtkEncoding encoding, std::string basename = "particles");
+
+  void write_frame(double time, const Particles& p);
+  // The walls, each a polygon: the plane clipped to the box around the walls and particles.
+  void write_walls(const std::vector<PlaneWall>& walls, const Particles& p);
+
+  const std::string& folder() const { return folder_; }
+  std::string collection_path() const;
+  std::size_t frames_written() const { return frames_.size(); }
+
+private:
+  void write_collection() const;
+
+  std::string folder_;
+  VtkEncoding encoding_;
+  std::string basename_;
+  std::vector<std::pair<double, std::string>> frames_; // (time, file name in folder_)
+};
+
+// The polygon where a plane cuts an axis-aligned box, in order around its centre (empty if the
+// plane misses the box).
+std::vector<Vec3> clip_plane_to_box(const PlaneWall& wall, const Vec3& lo, const Vec3& hi);
+
+} // namespace vdem

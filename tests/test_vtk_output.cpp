@@ -1,0 +1,191 @@
+// The VTK series read back with VTK's own readers: points, arrays and times must be the
+// simulation state that was written, in both encodings; the walls are polygons on their planes.
+#include "core/simulation.hpp"
+#include "io/scene_outputs.hpp"
+#include "io/scene_yaml.hpp"
+#include "io/vtk_output.hpp"
+
+#include <gtest/gtest.h>
+#include <vtkCellArray.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkXMLDataElement.h>
+#include <vtkXMLPolyDataReader.h>
+#include <vtkXMLUtilities.h>
+
+#include <filesystem>
+#include <string>
+
+namespace fs = std::filesystem;
+using namespace vdem;
+
+namespace {
+
+Particles sample_particles() {
+  Particles p;
+  p.add(Vec3(0.1, 0.2, 0.3), Vec3(1.0, -2.0, 0.5), 0.01, 2500.0, 0, 7);
+  p.add(Vec3(-0.4, 0.25, 1.125), Vec3(0.0, 0.0, -3.0), 0.02, 2500.0, 0, 3);
+  p.add(Vec3(1.0 / 3.0, 2.0 / 3.0, 1e-7), Vec3(1e-9, 0.0, 0.0), 0.005, 1000.0, 0, 11);
+  p.force[1] = Vec3(0.0, 0.0, 12.5);
+  p.contacts[1] = 2;
+  return p;
+}
+
+vtkSmartPointer<vtkPolyData> read_vtp(const fs::path& file) {
+  vtkNew<vtkXMLPolyDataReader> r;
+  r->SetFileName(file.c_str());
+  r->Update();
+  vtkSmartPointer<vtkPolyData> out = r->GetOutput();
+  return out;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("vdem_test_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+} // namespace
+
+class VtkRoundTrip : public ::testing::TestWithParam<VtkEncoding> {};
+
+TEST_P(VtkRoundTrip, FramesHoldTheStateAndThePvdTheTimes) {
+  const fs::path dir = fresh_dir(GetParam() == VtkEncoding::Ascii ? "vtk_ascii" : "vtk_binary");
+  VtkSeriesWriter w(dir.string(), GetParam());
+  Particles p = sample_particles();
+  w.write_frame(0.0, p);
+  p.position[0].x() += 0.125;
+  w.write_frame(0.25, p);
+
+  // The collection lists both frames with their times, and the files exist.
+  vtkSmartPointer<vtkXMLDataElement> root;
+  root.TakeReference(vtkXMLUtilities::ReadElementFromFile(w.collection_path().c_str()));
+  ASSERT_NE(root, nullptr);
+  EXPECT_STREQ(root->GetAttribute("type"), "Collection");
+  vtkXMLDataElement* coll = root->GetNestedElement(0);
+  ASSERT_EQ(coll->GetNumberOfNestedElements(), 2);
+  const double times[] = {0.0, 0.25};
+  for (int k = 0; k < 2; ++k) {
+    vtkXMLDataElement* ds = coll->GetNestedElement(k);
+    EXPECT_DOUBLE_EQ(std::stod(ds->GetAttribute("timestep")), times[k]);
+    EXPECT_TRUE(fs::exists(dir / ds->GetAttribute("file")));
+  }
+  for (const auto& entry : fs::directory_iterator(dir))
+    EXPECT_NE(entry.path().extension(), ".part") << "a temporary file was left behind";
+
+  const auto data = read_vtp(dir / coll->GetNestedElement(1)->GetAttribute("file"));
+  ASSERT_EQ(data->GetNumberOfPoints(), 3);
+  EXPECT_EQ(data->GetNumberOfVerts(), 3);
+  vtkPointData* pd = data->GetPointData();
+  for (const char* name : {"radius", "velocity", "speed", "force", "id", "contact_count"})
+    ASSERT_NE(pd->GetArray(name), nullptr) << name;
+  for (vtkIdType i = 0; i < 3; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    double x[3];
+    data->GetPoint(i, x);
+    // Doubles are written at full precision in both encodings.
+    EXPECT_EQ(Vec3(x[0], x[1], x[2]), p.position[k]);
+    EXPECT_EQ(pd->GetArray("radius")->GetTuple1(i), p.radius[k]);
+    const double* v = pd->GetArray("velocity")->GetTuple3(i);
+    EXPECT_EQ(Vec3(v[0], v[1], v[2]), p.velocity[k]);
+    EXPECT_DOUBLE_EQ(pd->GetArray("speed")->GetTuple1(i), p.velocity[k].norm());
+    const double* f = pd->GetArray("force")->GetTuple3(i);
+    EXPECT_EQ(Vec3(f[0], f[1], f[2]), p.force[k]);
+    EXPECT_EQ(pd->GetArray("id")->GetTuple1(i), p.id[k]);
+    EXPECT_EQ(pd->GetArray("contact_count")->GetTuple1(i), p.contacts[k]);
+  }
+  EXPECT_EQ(data->GetFieldData()->GetArray("TimeValue")->GetTuple1(0), 0.25);
+}
+
+INSTANTIATE_TEST_SUITE_P(Encodings, VtkRoundTrip,
+                         ::testing::Values(VtkEncoding::Binary, VtkEncoding::Ascii));
+
+TEST(VtkWalls, BoxFacesArePolygonsOnTheirPlanes) {
+  const fs::path dir = fresh_dir("vtk_walls");
+  VtkSeriesWriter w(dir.string(), VtkEncoding::Ascii);
+  const auto box = make_box(Vec3(0, 0, 0), Vec3(1, 2, 3));
+  const std::vector<PlaneWall> walls(box.begin(), box.end());
+  w.write_walls(walls, sample_particles());
+  const auto data = read_vtp(dir / "walls.vtp");
+  ASSERT_EQ(data->GetNumberOfPolys(), 6);
+  vtkNew<vtkIdList> ids;
+  data->GetPolys()->InitTraversal();
+  for (int k = 0; k < 6; ++k) {
+    ASSERT_TRUE(data->GetPolys()->GetNextCell(ids));
+    ASSERT_EQ(ids->GetNumberOfIds(), 4);
+    for (vtkIdType j = 0; j < 4; ++j) {
+      double x[3];
+      data->GetPoint(ids->GetId(j), x);
+      EXPECT_NEAR(walls[static_cast<std::size_t>(k)].signed_distance(Vec3(x[0], x[1], x[2])), 0.0,
+                  1e-12);
+      // Corners of the box, up to the tiny pad that keeps faces off the clipping box's edges.
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(x[c], std::round(x[c]), 1e-8);
+    }
+  }
+}
+
+TEST(ClipPlane, TiltedPlaneThroughTheCubeCentreIsAHexagon) {
+  // The plane x + y + z = 1.5 cuts the unit cube in a regular hexagon.
+  const PlaneWall w{Vec3(0.5, 0.5, 0.5), Vec3(1, 1, 1).normalized(), "diag"};
+  const auto poly = clip_plane_to_box(w, Vec3::Zero(), Vec3::Ones());
+  ASSERT_EQ(poly.size(), 6u);
+  for (std::size_t i = 0; i < 6; ++i) {
+    EXPECT_NEAR(w.signed_distance(poly[i]), 0.0, 1e-14);
+    // Neighbours in order are one side apart: sqrt(2)/2 for this hexagon.
+    EXPECT_NEAR((poly[i] - poly[(i + 1) % 6]).norm(), std::sqrt(0.5), 1e-12);
+  }
+  EXPECT_TRUE(
+      clip_plane_to_box({Vec3(0, 0, 5), Vec3::UnitZ(), "far"}, Vec3::Zero(), Vec3::Ones()).empty());
+}
+
+TEST(OutputSchedule, EveryStepsAndEveryTime) {
+  OutputSchedule steps({3, 0.0}, 0.1);
+  std::vector<long> due;
+  for (long s = 0; s <= 10; ++s)
+    if (steps.due(s, 0.1 * s))
+      due.push_back(s);
+  EXPECT_EQ(due, (std::vector<long>{0, 3, 6, 9}));
+
+  // Every 0.01 s with dt = 0.003 s: the first step at or past each multiple (to half a step).
+  OutputSchedule times({0, 0.01}, 0.003);
+  due.clear();
+  for (long s = 0; s <= 12; ++s)
+    if (times.due(s, 0.003 * s))
+      due.push_back(s);
+  EXPECT_EQ(due, (std::vector<long>{0, 3, 7, 10}));
+}
+
+TEST(VtkSeries, RunStoppedByAnErrorLeavesAWholeSeries) {
+  // The tunnelling scene goes unstable after a few steps; every frame written before that is
+  // listed in the collection and exists.
+  Scene s = load_scene(VDEM_DATA_ROOT "/tests/data/tunnelling.yaml");
+  const fs::path dir = fresh_dir("vtk_stopped");
+  s.outputs.vtk = VtkOutput{dir.string(), {1, 0.0}, VtkEncoding::Binary};
+  SceneOutputs outputs(s, resolve_time_step(s), std::nullopt);
+  Simulation sim = compose(s);
+  EXPECT_THROW(std::visit(
+                   [&](auto& e) {
+                     outputs.observe(0, e.time(), e.particles());
+                     e.run(s.end_time, [&](const auto& en) {
+                       outputs.observe(en.steps(), en.time(), en.particles());
+                       return true;
+                     });
+                   },
+                   sim),
+               InstabilityError);
+  ASSERT_GT(outputs.vtk()->frames_written(), 1u);
+  vtkSmartPointer<vtkXMLDataElement> root;
+  root.TakeReference(
+      vtkXMLUtilities::ReadElementFromFile(outputs.vtk()->collection_path().c_str()));
+  vtkXMLDataElement* coll = root->GetNestedElement(0);
+  ASSERT_EQ(static_cast<std::size_t>(coll->GetNumberOfNestedElements()),
+            outputs.vtk()->frames_written());
+  for (int k = 0; k < coll->GetNumberOfNestedElements(); ++k)
+    EXPECT_EQ(read_vtp(dir / coll->GetNestedElement(k)->GetAttribute("file"))->GetNumberOfPoints(),
+              1);
+}

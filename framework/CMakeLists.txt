@@ -1,5 +1,6 @@
 add_library(vdem_framework
   core/simulation.cpp
+  neighbor/neighbor_search.cpp
   forces/linear_spring_dashpot.cpp
   io/scene_yaml.cpp
   io/trajectory_csv.cpp
@@ -9,3 +10,5 @@ add_library(vdem_framework
 add_library(vdem::framework ALIAS vdem_framework)
 target_include_directories(vdem_framework PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vdem_framework PUBLIC Eigen3::Eigen fmt::fmt yaml-cpp PRIVATE ParaViewVTK::IO)
+find_package(OpenMP REQUIRED)
+target_link_libraries(vdem_framework PUBLIC OpenMP::OpenMP_CXX)

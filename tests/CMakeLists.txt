@@ -6,6 +6,7 @@ add_executable(vdem_unit_tests
   test_damping.cpp
   test_engine.cpp
   test_integrators.cpp
+  test_neighbor.cpp
   test_registry.cpp
   test_scene_yaml.cpp
   test_vtk_output.cpp

@@ -43,12 +43,12 @@ Vec3 momentum(const Particles& p) {
 
 TEST(Compose, OneParticleSceneBuildsNoPairLoop) {
   const Simulation sim = compose(parse_scene(kBounce, "bounce"));
-  EXPECT_TRUE((std::holds_alternative<Engine<VelocityVerlet, LsdForces<false>>>(sim)));
+  EXPECT_TRUE((std::holds_alternative<Engine<VelocityVerlet, LsdForces<NoPairSearch>>>(sim)));
 }
 
 TEST(Compose, TwoParticleSceneBuildsThePairLoop) {
   const Simulation sim = compose(parse_scene(kPair, "pair"));
-  EXPECT_TRUE((std::holds_alternative<Engine<SymplecticEuler, LsdForces<true>>>(sim)));
+  EXPECT_TRUE((std::holds_alternative<Engine<SymplecticEuler, LsdForces<VerletListSearch>>>(sim)));
 }
 
 TEST(PairContact, NewtonsThirdLawAndMomentumToRoundOff) {

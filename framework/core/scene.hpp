@@ -3,8 +3,10 @@
 // stepping; core/simulation.hpp composes a Simulation from it.
 #include "core/particles.hpp"
 #include "forces/linear_spring_dashpot.hpp"
+#include "neighbor/neighbor_search.hpp"
 #include "walls/plane.hpp"
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,10 +15,12 @@ namespace vdem {
 
 struct Material {
   std::string name;
-  double density = 0.0; // kg/m^3
+  double density = 0.0;         // kg/m^3
+  double youngs_modulus = 0.0;  // Pa; needed by Hertz
+  double poisson_ratio = 0.0;   // needed by Hertz
 };
 
-enum class NormalLaw { LinearSpringDashpot };
+enum class NormalLaw { LinearSpringDashpot, Hertz };
 
 // Contact parameters: one set for particle-particle pairs and one for particle-wall contacts
 // (MFIX's KN/DES_EN_INPUT and KN_W/DES_EN_WALL_INPUT).
@@ -26,7 +30,15 @@ struct ContactModel {
   double e_n = 1.0;      // particle-particle restitution, in (0, 1]
   double k_n_wall = 0.0; // N/m, particle-wall
   double e_n_wall = 1.0;
+  // Hertz walls: rigid (infinite modulus) unless given.
+  double wall_youngs_modulus = std::numeric_limits<double>::infinity();
+  double wall_poisson_ratio = 0.0;
   EndOfContact end_of_contact = EndOfContact::Pull;
+};
+
+struct NeighborSearchSpec {
+  NeighborMethod method = NeighborMethod::VerletList; // None is forced for a single particle
+  double skin = -1.0; // m; < 0: 0.1 of the largest diameter
 };
 
 struct ParticleSpec {
@@ -80,6 +92,9 @@ struct Scene {
   ContactModel contact;
   std::vector<PlaneWall> walls;
   std::vector<ParticleSpec> particles;
+  NeighborSearchSpec neighbor_search;
+  int threads = 0; // force-loop threads; 0: OpenMP's default (OMP_NUM_THREADS)
+  bool allow_initial_wall_overlap = false; // set-ups that start compressed (MFIX DEM03)
   IntegratorKind integrator = IntegratorKind::VelocityVerlet;
   TimeStepSpec time_step;
   double end_time = 0.0; // s

@@ -46,21 +46,62 @@ EngineLimits make_limits(const Scene& scene, const Particles& p) {
   return limits;
 }
 
-template <class Integrator, bool WithPairs>
-Simulation build(const Scene& scene, Particles particles, double dt) {
+// The laws of a scene: one for pairs, one for walls.
+std::pair<LinearSpringDashpot, LinearSpringDashpot> lsd_laws(const Scene& scene) {
   const ContactModel& c = scene.contact;
-  const auto pair = LinearSpringDashpot::from_restitution(c.k_n, c.e_n, c.end_of_contact);
-  const auto wall = LinearSpringDashpot::from_restitution(c.k_n_wall, c.e_n_wall, c.end_of_contact);
+  return {LinearSpringDashpot::from_restitution(c.k_n, c.e_n, c.end_of_contact),
+          LinearSpringDashpot::from_restitution(c.k_n_wall, c.e_n_wall, c.end_of_contact)};
+}
+
+std::pair<Hertz, Hertz> hertz_laws(const Scene& scene) {
+  const ContactModel& c = scene.contact;
+  const auto& mats = scene.materials;
+  const int nm = static_cast<int>(mats.size());
+  Hertz pair{{}, nm, Hertz::damping_factor_from_restitution(c.e_n), c.end_of_contact};
+  Hertz wall{{}, 1, Hertz::damping_factor_from_restitution(c.e_n_wall), c.end_of_contact};
+  for (const Material& a : mats) {
+    for (const Material& b : mats)
+      pair.estar.push_back(
+          effective_modulus(a.youngs_modulus, a.poisson_ratio, b.youngs_modulus, b.poisson_ratio));
+    wall.estar.push_back(effective_modulus(a.youngs_modulus, a.poisson_ratio,
+                                           c.wall_youngs_modulus, c.wall_poisson_ratio));
+  }
+  return {pair, wall};
+}
+
+template <class Integrator, class Law, class Search>
+Simulation build(const Scene& scene, Particles particles, double dt, const std::pair<Law, Law>& laws,
+                 Search search) {
   EngineLimits limits = make_limits(scene, particles);
-  return Engine<Integrator, LsdForces<WithPairs>>(
-      std::move(particles), LsdForces<WithPairs>(pair, wall, scene.walls, scene.gravity), dt,
-      limits);
+  return Engine<Integrator, ContactForces<Law, Search>>(
+      std::move(particles),
+      ContactForces<Law, Search>(laws.first, laws.second, scene.walls, scene.gravity,
+                                 std::move(search), resolve_threads(scene)),
+      dt, limits);
+}
+
+template <class Integrator, class Law>
+Simulation build(const Scene& scene, Particles particles, double dt,
+                 const std::pair<Law, Law>& laws) {
+  switch (resolve_neighbor_method(scene)) {
+  case NeighborMethod::None:
+    return build<Integrator>(scene, std::move(particles), dt, laws, NoPairSearch{});
+  case NeighborMethod::AllPairs:
+    return build<Integrator>(scene, std::move(particles), dt, laws, AllPairsSearch{});
+  case NeighborMethod::CellList:
+    return build<Integrator>(scene, std::move(particles), dt, laws, CellListSearch{});
+  case NeighborMethod::VerletList:
+    break;
+  }
+  return build<Integrator>(scene, std::move(particles), dt, laws,
+                           VerletListSearch(resolve_skin(scene)));
 }
 
 template <class Integrator>
-Simulation build(const Scene& scene, Particles particles, double dt, bool pairs) {
-  return pairs ? build<Integrator, true>(scene, std::move(particles), dt)
-               : build<Integrator, false>(scene, std::move(particles), dt);
+Simulation build(const Scene& scene, Particles particles, double dt) {
+  if (scene.contact.law == NormalLaw::Hertz)
+    return build<Integrator>(scene, std::move(particles), dt, hertz_laws(scene));
+  return build<Integrator>(scene, std::move(particles), dt, lsd_laws(scene));
 }
 } // namespace
 
@@ -99,8 +140,8 @@ CollisionTimes collision_times(const Scene& scene) {
   const ContactModel& c = scene.contact;
   CollisionTimes t{std::numeric_limits<double>::infinity(),
                    std::numeric_limits<double>::infinity()};
-  if (!std::isfinite(m))
-    return t;
+  if (!std::isfinite(m) || c.law != NormalLaw::LinearSpringDashpot)
+    return t; // Hertz: the duration depends on the impact speed
   if (!scene.walls.empty())
     t.particle_wall =
         collision_time(c.k_n_wall, damping_from_restitution(c.e_n_wall, m, c.k_n_wall), m);
@@ -110,7 +151,30 @@ CollisionTimes collision_times(const Scene& scene) {
 }
 
 bool scene_has_pair_contacts(const Scene& scene) {
-  return scene.particles.size() > 1;
+  return resolve_neighbor_method(scene) != NeighborMethod::None;
+}
+
+NeighborMethod resolve_neighbor_method(const Scene& scene) {
+  return scene.particles.size() > 1 ? scene.neighbor_search.method : NeighborMethod::None;
+}
+
+double resolve_skin(const Scene& scene) {
+  if (scene.neighbor_search.skin >= 0.0)
+    return scene.neighbor_search.skin;
+  double r_max = 0.0;
+  for (const ParticleSpec& p : scene.particles)
+    r_max = std::max(r_max, p.radius);
+  return 0.2 * r_max; // a tenth of the largest diameter, as the LAMMPS bench input uses
+}
+
+int resolve_threads(const Scene& scene) {
+  if (scene.threads > 0)
+    return scene.threads;
+#ifdef _OPENMP
+  return omp_get_max_threads();
+#else
+  return 1;
+#endif
 }
 
 double resolve_time_step(const Scene& scene) {
@@ -134,16 +198,15 @@ double resolve_time_step(const Scene& scene) {
 Simulation compose(const Scene& scene) {
   Particles particles = make_particles(scene);
   const double dt = resolve_time_step(scene);
-  const bool pairs = scene_has_pair_contacts(scene);
   switch (scene.integrator) {
   case IntegratorKind::SymplecticEuler:
-    return build<SymplecticEuler>(scene, std::move(particles), dt, pairs);
+    return build<SymplecticEuler>(scene, std::move(particles), dt);
   case IntegratorKind::VelocityVerlet:
-    return build<VelocityVerlet>(scene, std::move(particles), dt, pairs);
+    return build<VelocityVerlet>(scene, std::move(particles), dt);
   case IntegratorKind::AdamsBashforthMfix:
-    return build<AdamsBashforthMfix>(scene, std::move(particles), dt, pairs);
+    return build<AdamsBashforthMfix>(scene, std::move(particles), dt);
   }
-  return build<VelocityVerlet>(scene, std::move(particles), dt, pairs);
+  return build<VelocityVerlet>(scene, std::move(particles), dt);
 }
 
 } // namespace vdem

@@ -5,6 +5,7 @@
 #include "core/engine.hpp"
 #include "core/scene.hpp"
 #include "forces/contact_forces.hpp"
+#include "forces/hertz.hpp"
 #include "forces/linear_spring_dashpot.hpp"
 #include "integrators/integrators.hpp"
 
@@ -12,12 +13,28 @@
 
 namespace vdem {
 
-template <bool WithPairs> using LsdForces = ContactForces<LinearSpringDashpot, WithPairs>;
+template <class Search> using LsdForces = ContactForces<LinearSpringDashpot, Search>;
+template <class Search> using HertzForces = ContactForces<Hertz, Search>;
 
-using Simulation = std::variant<
-    Engine<SymplecticEuler, LsdForces<false>>, Engine<SymplecticEuler, LsdForces<true>>,
-    Engine<VelocityVerlet, LsdForces<false>>, Engine<VelocityVerlet, LsdForces<true>>,
-    Engine<AdamsBashforthMfix, LsdForces<false>>, Engine<AdamsBashforthMfix, LsdForces<true>>>;
+// Every composition a scene can ask for: integrator x normal law x neighbour search.
+template <class Integrator, template <class> class Forces>
+using EnginesOf = std::variant<Engine<Integrator, Forces<NoPairSearch>>,
+                               Engine<Integrator, Forces<AllPairsSearch>>,
+                               Engine<Integrator, Forces<CellListSearch>>,
+                               Engine<Integrator, Forces<VerletListSearch>>>;
+
+template <class... Vs> struct variant_cat;
+template <class... A> struct variant_cat<std::variant<A...>> {
+  using type = std::variant<A...>;
+};
+template <class... A, class... B, class... Rest>
+struct variant_cat<std::variant<A...>, std::variant<B...>, Rest...>
+    : variant_cat<std::variant<A..., B...>, Rest...> {};
+
+using Simulation = typename variant_cat<
+    EnginesOf<SymplecticEuler, LsdForces>, EnginesOf<VelocityVerlet, LsdForces>,
+    EnginesOf<AdamsBashforthMfix, LsdForces>, EnginesOf<SymplecticEuler, HertzForces>,
+    EnginesOf<VelocityVerlet, HertzForces>, EnginesOf<AdamsBashforthMfix, HertzForces>>::type;
 
 struct CollisionTimes {
   // Shortest collision time over the scene's particles (smallest mass), s; infinite if the
@@ -29,8 +46,13 @@ struct CollisionTimes {
 Particles make_particles(const Scene& scene);
 CollisionTimes collision_times(const Scene& scene);
 double resolve_time_step(const Scene& scene);
-// Whether any two particles could ever touch: false for a single particle.
+// Whether any two particles could ever touch: false for a single particle, or where the scene
+// declares no neighbour search.
 bool scene_has_pair_contacts(const Scene& scene);
+// The search a scene gets: None for a single particle, otherwise what it asks for.
+NeighborMethod resolve_neighbor_method(const Scene& scene);
+double resolve_skin(const Scene& scene);
+int resolve_threads(const Scene& scene);
 
 Simulation compose(const Scene& scene);
 

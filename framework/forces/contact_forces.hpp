@@ -1,18 +1,27 @@
 #pragma once
-// The contact loops, written once and templated on the normal law (HOOMD-style evaluator): the law
-// is a small value type chosen once per run, so the loops hold no virtual call or lookup.
+// The contact loops, written once and templated on the normal law (HOOMD-style evaluator) and on
+// the neighbour search: both are chosen once per run, so the loops hold no virtual call, lookup
+// or string compare. Each pair's force is computed once and applied to both particles.
 #include "core/particles.hpp"
+#include "neighbor/neighbor_search.hpp"
 #include "walls/plane.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace vdem {
 
-template <class Law, bool WithPairs> class ContactForces {
+template <class Law, class Search> class ContactForces {
 public:
-  ContactForces(Law pair_law, Law wall_law, std::vector<PlaneWall> walls, Vec3 gravity)
-      : pair_law_(pair_law), wall_law_(wall_law), walls_(std::move(walls)), gravity_(gravity) {}
+  ContactForces(Law pair_law, Law wall_law, std::vector<PlaneWall> walls, Vec3 gravity,
+                Search search = {}, int threads = 1)
+      : pair_law_(std::move(pair_law)), wall_law_(std::move(wall_law)), walls_(std::move(walls)),
+        gravity_(gravity), search_(std::move(search)), threads_(threads < 1 ? 1 : threads) {}
 
   // Sets p.force (contacts only), p.acceleration (force / m + g) and p.contacts.
   void evaluate(Particles& p) {
@@ -22,39 +31,16 @@ public:
       p.contacts[i] = 0;
     }
     deepest_wall_overlap_ratio_ = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double r = p.radius[i];
-      for (const PlaneWall& w : walls_) {
-        const double delta = w.overlap(p.position[i], r);
-        if (delta <= 0.0)
-          continue;
-        const double rate = -w.normal.dot(p.velocity[i]);
-        p.force[i] += wall_law_.force(delta, rate, p.mass[i]) * w.normal;
-        ++p.contacts[i];
-        deepest_wall_overlap_ratio_ = std::max(deepest_wall_overlap_ratio_, delta / r);
-      }
-    }
-    if constexpr (WithPairs) {
-      // All pairs: the reference search, fine for the few particles of the first cases.
-      for (std::size_t i = 0; i < n; ++i) {
-        for (std::size_t j = i + 1; j < n; ++j) {
-          const Vec3 d = p.position[i] - p.position[j];
-          const double reach = p.radius[i] + p.radius[j];
-          const double dist2 = d.squaredNorm();
-          if (dist2 >= reach * reach)
-            continue;
-          const double dist = std::sqrt(dist2);
-          const Vec3 nrm = d / dist;
-          const double delta = reach - dist;
-          const double rate = -(p.velocity[i] - p.velocity[j]).dot(nrm);
-          const double m_eff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
-          const Vec3 f = pair_law_.force(delta, rate, m_eff) * nrm;
-          p.force[i] += f; // computed once, applied to both: Newton's third law holds exactly
-          p.force[j] -= f;
-          ++p.contacts[i];
-          ++p.contacts[j];
-        }
-      }
+    if constexpr (Search::has_pairs) {
+      if (search_.update(p))
+        rebuild_wall_candidates(p, search_.skin());
+      for (const WallCandidate& c : wall_candidates_)
+        wall_contact(p, c.particle, walls_[c.wall]);
+      pair_contacts(p);
+    } else {
+      for (std::size_t i = 0; i < n; ++i)
+        for (const PlaneWall& w : walls_)
+          wall_contact(p, i, w);
     }
     for (std::size_t i = 0; i < n; ++i)
       p.acceleration[i] = p.force[i] * p.inv_mass[i] + gravity_;
@@ -66,12 +52,104 @@ public:
   const Vec3& gravity() const { return gravity_; }
   const Law& wall_law() const { return wall_law_; }
   const Law& pair_law() const { return pair_law_; }
+  const Search& search() const { return search_; }
+  int threads() const { return threads_; }
 
 private:
+  struct WallCandidate {
+    std::uint32_t particle, wall;
+  };
+
+  void wall_contact(Particles& p, std::size_t i, const PlaneWall& w) {
+    const double r = p.radius[i];
+    const double delta = w.overlap(p.position[i], r);
+    if (delta <= 0.0)
+      return;
+    const double rate = -w.normal.dot(p.velocity[i]);
+    p.force[i] += wall_law_.force(delta, rate, p.mass[i], r, p.material[i], 0) * w.normal;
+    ++p.contacts[i];
+    deepest_wall_overlap_ratio_ = std::max(deepest_wall_overlap_ratio_, delta / r);
+  }
+
+  // Walls a particle may touch before the next rebuild: within radius + skin.
+  void rebuild_wall_candidates(const Particles& p, double skin) {
+    wall_candidates_.clear();
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (std::size_t k = 0; k < walls_.size(); ++k)
+        if (walls_[k].overlap(p.position[i], p.radius[i]) > -skin)
+          wall_candidates_.push_back(
+              {static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(k)});
+  }
+
+  // One row of the half list: forces on i and on its partners j > i, into (f, c).
+  void pair_row(const Particles& p, std::size_t i, const HalfList& list, Vec3* f, int* c) const {
+    const Vec3 xi = p.position[i], vi = p.velocity[i];
+    const double ri = p.radius[i], mi = p.mass[i];
+    const int ai = p.material[i];
+    for (std::uint32_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+      const std::uint32_t j = list.neighbors[k];
+      const Vec3 d = xi - p.position[j];
+      const double reach = ri + p.radius[j];
+      const double dist2 = d.squaredNorm();
+      if (dist2 >= reach * reach)
+        continue;
+      const double dist = std::sqrt(dist2);
+      const Vec3 nrm = d / dist;
+      const double delta = reach - dist;
+      const double rate = -(vi - p.velocity[j]).dot(nrm);
+      const double mj = p.mass[j], rj = p.radius[j];
+      const Vec3 fij = pair_law_.force(delta, rate, mi * mj / (mi + mj), ri * rj / (ri + rj), ai,
+                                       p.material[j]) *
+                       nrm;
+      f[i] += fij;
+      f[j] -= fij;
+      ++c[i];
+      ++c[j];
+    }
+  }
+
+  void pair_contacts(Particles& p) {
+    const HalfList& list = search_.pairs();
+    const std::size_t n = p.size();
+#ifdef _OPENMP
+    // Two or more threads: each sums into its own buffer, then the buffers are added in thread
+    // order, so a run is repeatable and equals one thread's up to round-off.
+    if (threads_ > 1 && n >= 1024) {
+      thread_force_.resize(static_cast<std::size_t>(threads_));
+      thread_contacts_.resize(static_cast<std::size_t>(threads_));
+#pragma omp parallel num_threads(threads_)
+      {
+        const auto t = static_cast<std::size_t>(omp_get_thread_num());
+        std::vector<Vec3>& f = thread_force_[t];
+        std::vector<int>& c = thread_contacts_[t];
+        f.assign(n, Vec3::Zero());
+        c.assign(n, 0);
+#pragma omp for schedule(static)
+        for (std::size_t i = 0; i < n; ++i)
+          pair_row(p, i, list, f.data(), c.data());
+#pragma omp for schedule(static)
+        for (std::size_t i = 0; i < n; ++i)
+          for (std::size_t u = 0; u < thread_force_.size(); ++u) {
+            p.force[i] += thread_force_[u][i];
+            p.contacts[i] += thread_contacts_[u][i];
+          }
+      }
+      return;
+    }
+#endif
+    for (std::size_t i = 0; i < n; ++i)
+      pair_row(p, i, list, p.force.data(), p.contacts.data());
+  }
+
   Law pair_law_;
   Law wall_law_;
   std::vector<PlaneWall> walls_;
   Vec3 gravity_;
+  Search search_;
+  int threads_;
+  std::vector<WallCandidate> wall_candidates_;
+  std::vector<std::vector<Vec3>> thread_force_;
+  std::vector<std::vector<int>> thread_contacts_;
   double deepest_wall_overlap_ratio_ = 0.0;
 };
 

@@ -35,6 +35,11 @@ struct LinearSpringDashpot {
     const double f = k_n * delta + eta(m_eff) * delta_rate;
     return end == EndOfContact::Clamp ? std::max(f, 0.0) : f;
   }
+  // The signature every normal law shares (the contact loop calls this one).
+  double force(double delta, double delta_rate, double m_eff, double /*r_eff*/, int /*a*/,
+               int /*b*/) const {
+    return force(delta, delta_rate, m_eff);
+  }
 
   // Natural angular frequency sqrt(k/m*), the quantity stability limits are stated in.
   double omega0(double m_eff) const { return std::sqrt(k_n / m_eff); }

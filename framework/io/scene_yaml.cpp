@@ -16,18 +16,29 @@ namespace vdem {
 
 namespace {
 
+double poisson(const YamlReader& r, const YAML::Node& n, const std::string& key) {
+  const double v = r.number(n, key);
+  if (!(v > -1.0 && v < 0.5))
+    r.fail(key, fmt::format("must be in (-1, 0.5), got {}", v), n);
+  return v;
+}
+
 void read_materials(const YamlReader& r, const YAML::Node& n, Scene& s) {
   if (!n.IsSequence() || n.size() == 0)
     r.fail("materials", "must be a non-empty list of {name, density}", n);
   for (std::size_t i = 0; i < n.size(); ++i) {
     const std::string key = fmt::format("materials[{}]", i);
-    r.allow_keys(n[i], key, {"name", "density"});
+    r.allow_keys(n[i], key, {"name", "density", "youngs_modulus", "poisson_ratio"});
     Material m;
     m.name = r.text(r.child(n[i], key, "name"), key + ".name");
     for (const Material& other : s.materials)
       if (other.name == m.name)
         r.fail(key + ".name", fmt::format("duplicate material name '{}'", m.name), n[i]["name"]);
     m.density = positive(r, r.child(n[i], key, "density"), key + ".density");
+    if (n[i]["youngs_modulus"])
+      m.youngs_modulus = positive(r, n[i]["youngs_modulus"], key + ".youngs_modulus");
+    if (n[i]["poisson_ratio"])
+      m.poisson_ratio = poisson(r, n[i]["poisson_ratio"], key + ".poisson_ratio");
     s.materials.push_back(m);
   }
 }
@@ -37,20 +48,41 @@ void read_contact(const YamlReader& r, const YAML::Node& n, Scene& s) {
   ContactModel& c = s.contact;
   if (n["law"]) {
     const std::string law = r.text(n["law"], "contact.law");
-    if (law != "linear_spring_dashpot")
-      r.fail("contact.law", fmt::format("unknown law '{}' (known: linear_spring_dashpot)", law),
-             n["law"]);
+    if (law == "linear_spring_dashpot")
+      c.law = NormalLaw::LinearSpringDashpot;
+    else if (law == "hertz")
+      c.law = NormalLaw::Hertz;
+    else
+      r.fail("contact.law",
+             fmt::format("unknown law '{}' (known: linear_spring_dashpot, hertz)", law), n["law"]);
   }
-  c.k_n = positive(r, r.child(n, "contact", "k_n"), "contact.k_n");
+  const bool hertz = c.law == NormalLaw::Hertz;
+  if (hertz) {
+    if (n["k_n"])
+      r.fail("contact.k_n", "Hertz takes its stiffness from the materials' youngs_modulus and "
+                            "poisson_ratio, not k_n", n["k_n"]);
+    for (std::size_t i = 0; i < s.materials.size(); ++i)
+      if (s.materials[i].youngs_modulus <= 0.0)
+        r.fail(fmt::format("materials[{}].youngs_modulus", i), "missing: law hertz needs it", n);
+  } else {
+    c.k_n = positive(r, r.child(n, "contact", "k_n"), "contact.k_n");
+  }
   c.e_n = restitution(r, r.child(n, "contact", "e_n"), "contact.e_n");
   c.k_n_wall = c.k_n;
   c.e_n_wall = c.e_n;
   if (const YAML::Node w = n["wall"]) {
-    r.allow_keys(w, "contact.wall", {"k_n", "e_n"});
+    if (hertz)
+      r.allow_keys(w, "contact.wall", {"e_n", "youngs_modulus", "poisson_ratio"});
+    else
+      r.allow_keys(w, "contact.wall", {"k_n", "e_n"});
     if (w["k_n"])
       c.k_n_wall = positive(r, w["k_n"], "contact.wall.k_n");
     if (w["e_n"])
       c.e_n_wall = restitution(r, w["e_n"], "contact.wall.e_n");
+    if (w["youngs_modulus"])
+      c.wall_youngs_modulus = positive(r, w["youngs_modulus"], "contact.wall.youngs_modulus");
+    if (w["poisson_ratio"])
+      c.wall_poisson_ratio = poisson(r, w["poisson_ratio"], "contact.wall.poisson_ratio");
   }
   if (const YAML::Node e = n["end_of_contact"]) {
     const std::string v = r.text(e, "contact.end_of_contact");
@@ -61,6 +93,27 @@ void read_contact(const YamlReader& r, const YAML::Node& n, Scene& s) {
     else
       r.fail("contact.end_of_contact", fmt::format("must be 'pull' or 'clamp', got '{}'", v), e);
   }
+}
+
+void read_neighbor_search(const YamlReader& r, const YAML::Node& n, Scene& s) {
+  r.allow_keys(n, "neighbor_search", {"method", "skin"});
+  if (n["method"]) {
+    const std::string m = r.text(n["method"], "neighbor_search.method");
+    if (m == "none")
+      s.neighbor_search.method = NeighborMethod::None;
+    else if (m == "all_pairs")
+      s.neighbor_search.method = NeighborMethod::AllPairs;
+    else if (m == "cell_list")
+      s.neighbor_search.method = NeighborMethod::CellList;
+    else if (m == "verlet_list")
+      s.neighbor_search.method = NeighborMethod::VerletList;
+    else
+      r.fail("neighbor_search.method",
+             fmt::format("unknown method '{}' (known: none, all_pairs, cell_list, verlet_list)", m),
+             n["method"]);
+  }
+  if (n["skin"])
+    s.neighbor_search.skin = positive(r, n["skin"], "neighbor_search.skin");
 }
 
 void read_walls(const YamlReader& r, const YAML::Node& n, Scene& s) {
@@ -196,6 +249,18 @@ Scene read_scene(const YamlReader& r, const YAML::Node& root) {
   if (root["walls"])
     read_walls(r, root["walls"], s);
   read_particles(r, r.child(root, "", "particles"), s);
+  if (root["neighbor_search"])
+    read_neighbor_search(r, root["neighbor_search"], s);
+  if (root["threads"]) {
+    s.threads = static_cast<int>(r.integer(root["threads"], "threads"));
+    if (s.threads < 1)
+      r.fail("threads", "must be >= 1", root["threads"]);
+  }
+  if (const YAML::Node a = root["allow_initial_wall_overlap"]) {
+    if (!a.IsScalar() || (a.Scalar() != "true" && a.Scalar() != "false"))
+      r.fail("allow_initial_wall_overlap", "must be true or false", a);
+    s.allow_initial_wall_overlap = a.Scalar() == "true";
+  }
   const YAML::Node integ = r.child(root, "", "integrator");
   const std::string name = r.text(integ, "integrator");
   const auto kind = integrator_from_string(name);
@@ -224,11 +289,14 @@ void validate_scene(const Scene& s) {
       const std::string key = fmt::format("particles[{}].position", i);
       if (d < 0.0)
         r.fail(key, fmt::format("centre is outside the walls (behind wall '{}')", w.name));
-      if (d < p.radius)
+      if (d < p.radius && !s.allow_initial_wall_overlap)
         r.fail(key, fmt::format("overlaps wall '{}' at start (distance {} < radius {})", w.name, d,
                                 p.radius));
     }
   }
+  if (s.time_step.kind != TimeStepSpec::Kind::Value && s.contact.law == NormalLaw::Hertz)
+    r.fail("time_step", "a Hertz contact's duration depends on the impact speed, so there is no "
+                        "fixed collision time to take a fraction of: give time_step.value");
   if (s.time_step.kind != TimeStepSpec::Kind::Value) {
     const double dt = resolve_time_step(s);
     if (!std::isfinite(dt))

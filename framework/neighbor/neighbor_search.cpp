@@ -1,0 +1,107 @@
+#include "neighbor/neighbor_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace vdem {
+
+void CellGrid::build(const Particles& p, double cell_size) {
+  const std::size_t n = p.size();
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max()), hi = -lo;
+  for (std::size_t i = 0; i < n; ++i) {
+    lo = lo.cwiseMin(p.position[i]);
+    hi = hi.cwiseMax(p.position[i]);
+  }
+  if (n == 0)
+    lo = hi = Vec3::Zero();
+  // Cells no smaller than asked; at most ~2 million of them, so a runaway particle cannot make
+  // the grid huge (cells then grow, and the search stays correct, only slower).
+  const Vec3 extent = hi - lo;
+  double size = cell_size > 0.0 ? cell_size : std::max(extent.maxCoeff(), 1.0);
+  const double max_cells = 2.0e6;
+  while ((std::floor(extent.x() / size) + 1) * (std::floor(extent.y() / size) + 1) *
+             (std::floor(extent.z() / size) + 1) >
+         max_cells)
+    size *= 1.26;
+  origin_ = lo;
+  inv_size_ = 1.0 / size;
+  for (int a = 0; a < 3; ++a)
+    dims_[a] = static_cast<int>(std::floor(extent[a] * inv_size_)) + 1;
+  const std::size_t cells = static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2];
+  cell_start_.assign(cells + 1, 0);
+  std::vector<std::uint32_t> cell_of(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3& x = p.position[i];
+    const std::size_t c = (static_cast<std::size_t>(coord(x.z(), 2)) * dims_[1] +
+                           static_cast<std::size_t>(coord(x.y(), 1))) *
+                              dims_[0] +
+                          static_cast<std::size_t>(coord(x.x(), 0));
+    cell_of[i] = static_cast<std::uint32_t>(c);
+    ++cell_start_[c + 1];
+  }
+  for (std::size_t c = 0; c < cells; ++c)
+    cell_start_[c + 1] += cell_start_[c];
+  members_.resize(n);
+  std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i)
+    members_[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
+}
+
+void build_half_list(const Particles& p, double skin, CellGrid& grid, HalfList& list) {
+  const std::size_t n = p.size();
+  const double r_max = n ? *std::max_element(p.radius.begin(), p.radius.end()) : 0.0;
+  grid.build(p, 2.0 * r_max + skin);
+  list.offsets.assign(n + 1, 0);
+  list.neighbors.clear();
+  std::vector<std::uint32_t> row;
+  for (std::size_t i = 0; i < n; ++i) {
+    row.clear();
+    const Vec3& xi = p.position[i];
+    const double ri = p.radius[i];
+    grid.for_each_near(xi, [&](std::uint32_t j) {
+      if (j <= i)
+        return;
+      const double reach = ri + p.radius[j] + skin;
+      if ((xi - p.position[j]).squaredNorm() < reach * reach)
+        row.push_back(j);
+    });
+    std::sort(row.begin(), row.end()); // rows in index order: the same list whatever the grid
+    list.neighbors.insert(list.neighbors.end(), row.begin(), row.end());
+    list.offsets[i + 1] = static_cast<std::uint32_t>(list.neighbors.size());
+  }
+}
+
+void build_half_list_all_pairs(const Particles& p, double skin, HalfList& list) {
+  const std::size_t n = p.size();
+  list.offsets.assign(n + 1, 0);
+  list.neighbors.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const double reach = p.radius[i] + p.radius[j] + skin;
+      if ((p.position[i] - p.position[j]).squaredNorm() < reach * reach)
+        list.neighbors.push_back(static_cast<std::uint32_t>(j));
+    }
+    list.offsets[i + 1] = static_cast<std::uint32_t>(list.neighbors.size());
+  }
+}
+
+bool VerletListSearch::update(const Particles& p) {
+  bool rebuild = builds_ == 0 || built_at_.size() != p.size();
+  if (!rebuild) {
+    const double limit = 0.25 * skin_ * skin_; // (skin / 2)^2
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if ((p.position[i] - built_at_[i]).squaredNorm() > limit) {
+        rebuild = true;
+        break;
+      }
+  }
+  if (!rebuild)
+    return false;
+  build_half_list(p, skin_, grid_, list_);
+  built_at_ = p.position;
+  ++builds_;
+  return true;
+}
+
+} // namespace vdem

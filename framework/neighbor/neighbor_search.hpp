@@ -1,0 +1,127 @@
+#pragma once
+// Neighbour search behind one shape: each search keeps a half list of candidate pairs (i < j) in
+// compressed rows, which the contact loop walks the same way whichever search built it.
+//  - AllPairs:   every pair, rebuilt every step: the reference, for tiny N;
+//  - CellList:   linked cells of size >= the largest contact distance, rebuilt every step;
+//  - VerletList: cells with a skin, pairs within r_i + r_j + skin, rebuilt as soon as any
+//                particle has moved more than half the skin since the last build, so no contact
+//                is ever missed (two particles close by at most one skin between builds).
+#include "core/particles.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace vdem {
+
+// Candidate pairs (i, j > i): the j of row i are neighbors[offsets[i] .. offsets[i+1]).
+struct HalfList {
+  std::vector<std::uint32_t> offsets; // size n + 1
+  std::vector<std::uint32_t> neighbors;
+  std::size_t pair_count() const { return neighbors.size(); }
+};
+
+// Particles binned into cubic cells (counting sort); the grid spans the particles' bounding box.
+class CellGrid {
+public:
+  void build(const Particles& p, double cell_size);
+  // Calls f(j) for every particle j in the 27 cells around position x.
+  template <class F> void for_each_near(const Vec3& x, F&& f) const;
+
+private:
+  Vec3 origin_ = Vec3::Zero();
+  double inv_size_ = 1.0;
+  int dims_[3] = {1, 1, 1};
+  std::vector<std::uint32_t> cell_start_; // size cells + 1
+  std::vector<std::uint32_t> members_;
+  int coord(double x, int axis) const;
+};
+
+// The list of pairs closer than r_i + r_j + skin, built with a cell grid.
+void build_half_list(const Particles& p, double skin, CellGrid& grid, HalfList& list);
+// The same by testing every pair: for tiny N, and as the reference the others are tested against.
+void build_half_list_all_pairs(const Particles& p, double skin, HalfList& list);
+
+enum class NeighborMethod { None, AllPairs, CellList, VerletList };
+
+struct NoPairSearch {
+  static constexpr bool has_pairs = false;
+  static constexpr const char* name = "none";
+};
+
+class AllPairsSearch {
+public:
+  static constexpr bool has_pairs = true;
+  static constexpr const char* name = "all_pairs";
+  bool update(const Particles& p) {
+    build_half_list_all_pairs(p, 0.0, list_);
+    ++builds_;
+    return true;
+  }
+  const HalfList& pairs() const { return list_; }
+  double skin() const { return 0.0; }
+  long builds() const { return builds_; }
+
+private:
+  HalfList list_;
+  long builds_ = 0;
+};
+
+class CellListSearch {
+public:
+  static constexpr bool has_pairs = true;
+  static constexpr const char* name = "cell_list";
+  bool update(const Particles& p) {
+    build_half_list(p, 0.0, grid_, list_);
+    ++builds_;
+    return true;
+  }
+  const HalfList& pairs() const { return list_; }
+  double skin() const { return 0.0; }
+  long builds() const { return builds_; }
+
+private:
+  CellGrid grid_;
+  HalfList list_;
+  long builds_ = 0;
+};
+
+class VerletListSearch {
+public:
+  static constexpr bool has_pairs = true;
+  static constexpr const char* name = "verlet_list";
+  explicit VerletListSearch(double skin) : skin_(skin) {}
+  // Rebuilds if needed; true when it did.
+  bool update(const Particles& p);
+  const HalfList& pairs() const { return list_; }
+  double skin() const { return skin_; }
+  long builds() const { return builds_; }
+
+private:
+  double skin_;
+  CellGrid grid_;
+  HalfList list_;
+  std::vector<Vec3> built_at_;
+  long builds_ = 0;
+};
+
+// ---- inline ----
+
+inline int CellGrid::coord(double x, int axis) const {
+  const int c = static_cast<int>((x - origin_[axis]) * inv_size_);
+  return c < 0 ? 0 : (c >= dims_[axis] ? dims_[axis] - 1 : c);
+}
+
+template <class F> void CellGrid::for_each_near(const Vec3& x, F&& f) const {
+  const int cx = coord(x.x(), 0), cy = coord(x.y(), 1), cz = coord(x.z(), 2);
+  for (int z = std::max(cz - 1, 0); z <= std::min(cz + 1, dims_[2] - 1); ++z)
+    for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, dims_[1] - 1); ++y)
+      for (int xx = std::max(cx - 1, 0); xx <= std::min(cx + 1, dims_[0] - 1); ++xx) {
+        const std::size_t c =
+            (static_cast<std::size_t>(z) * dims_[1] + static_cast<std::size_t>(y)) * dims_[0] +
+            static_cast<std::size_t>(xx);
+        for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k)
+          f(members_[k]);
+      }
+}
+
+} // namespace vdem

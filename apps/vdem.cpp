@@ -58,7 +58,8 @@ int write_ctest_script(const Registry& reg, const std::string& path, const std::
         test(prefix + "." + p.label,
              fmt::format("{} --variant {} --point {}", c->name(), v, p.label));
     }
-    test(c->name() + ".sweep",
+    if (c->has_sweep_checks())
+      test(c->name() + ".sweep",
          fmt::format("{} --variant {} --sweep-only", c->name(), variants.front()));
   }
   return 0;

@@ -1,6 +1,7 @@
 // The exact bounce solution against an independent fine integration (RK4 at a tiny step) and
 // against its limits.
 #include "analytic/bounce.hpp"
+#include "analytic/stacked_particles.hpp"
 
 #include <gtest/gtest.h>
 
@@ -121,4 +122,24 @@ TEST(HardSphere, ApexFormula) {
   EXPECT_DOUBLE_EQ(hard_sphere_apex(0.5, 0.1, 0.9, 0), 0.5);
   EXPECT_DOUBLE_EQ(hard_sphere_apex(0.5, 0.1, 0.9, 1), 0.4 * 0.81 + 0.1);
   EXPECT_NEAR(hard_sphere_apex(0.5, 0.1, 0.5, 3), 0.4 / 64.0 + 0.1, 1e-16);
+}
+
+TEST(StackedParticles, Rk4ReferenceIsConvergedAndStartsAtRest) {
+  // MFIX DEM03's set-up; halving the RK4 step must not change the solution beyond 1e-12 d.
+  const double d = 1e-3, v = M_PI / 6.0 * d * d * d;
+  const StackedParticles s{0.5 * d, 2e4 * v, 1e4 * v, 1.8e-3, 1e3, 0.7, 9.81, 0.45e-3, 1.35e-3};
+  const std::vector<double> times{0.0, 1e-4, 5e-4, 1e-3};
+  const auto a = stacked_particles_rk4(s, times, 2000.0);
+  const auto b = stacked_particles_rk4(s, times, 4000.0);
+  EXPECT_EQ(a[0].first, 0.45e-3);
+  EXPECT_EQ(a[0].second, 1.35e-3);
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    EXPECT_NEAR(a[k].first, b[k].first, 1e-12 * d);
+    EXPECT_NEAR(a[k].second, b[k].second, 1e-12 * d);
+  }
+  // Early motion from the net force on the bottom particle: floor pushes 0.05 N up, the top
+  // particle 0.1 N down: z1(t) ~ z1 - (0.05 / m1 + g) t^2 / 2.
+  const auto early = stacked_particles_rk4(s, {2e-6}, 2000.0);
+  // (to 1 % of the 9.5e-9 m displacement: the overlaps change, a t^3 term enters)
+  EXPECT_NEAR(early[0].first, 0.45e-3 - 0.5 * (0.05 / s.mass1 + 9.81) * 4e-12, 1e-10);
 }

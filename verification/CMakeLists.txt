@@ -1,9 +1,15 @@
 add_library(vdem_verification
   analytic/bounce.cpp
+  analytic/stacked_particles.cpp
+  harness/case_config.cpp
   harness/registry.cpp
   harness/runner.cpp
   cases/all_cases.cpp
-  cases/dem02_bouncing_particle/dem02.cpp)
+  cases/dem02_bouncing_particle/dem02.cpp
+  cases/head_on_collision/head_on_collision.cpp
+  cases/impact/impact_case.cpp
+  cases/sphere_plane_impact/sphere_plane_impact.cpp
+  cases/dem03_stacked_particles/dem03.cpp)
 add_library(vdem::verification ALIAS vdem_verification)
 target_include_directories(vdem_verification PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                              PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cases)

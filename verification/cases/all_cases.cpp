@@ -1,12 +1,18 @@
 // The list of every verification case. A new case adds one line here (doc/adding-a-case.md).
 #include "dem02_bouncing_particle/dem02.hpp"
+#include "dem03_stacked_particles/dem03.hpp"
 #include "harness/registry.hpp"
+#include "head_on_collision/head_on_collision.hpp"
+#include "sphere_plane_impact/sphere_plane_impact.hpp"
 
 namespace vdem::verification {
 
 Registry make_registry(const std::string& data_root) {
   Registry r;
   r.add(make_dem02_case(data_root));
+  r.add(make_dem03_case(data_root));
+  r.add(make_head_on_collision_case(data_root));
+  r.add(make_sphere_plane_impact_case(data_root));
   return r;
 }
 

@@ -11,7 +11,8 @@ namespace vdem::verification {
 
 struct Point {
   std::string label;                    // e.g. "kn5e5.en0.9": the CTest name suffix
-  std::map<std::string, double> values; // the swept parameters
+  std::map<std::string, double> values;       // the swept parameters
+  std::map<std::string, std::string> options; // named choices (a law, a scheme)
 };
 
 struct Check {
@@ -73,6 +74,8 @@ public:
   virtual std::vector<std::string> variants() const { return {"default"}; }
   virtual std::vector<Point> points(const std::string& variant) const = 0;
   virtual PointResult run(const Point& point, const std::string& variant) const = 0;
+  // Whether sweep_checks has anything to say (a CTest test CASE.sweep runs it).
+  virtual bool has_sweep_checks() const { return false; }
   // Checks across a whole sweep (for example a trend over a parameter); none by default.
   virtual std::vector<Check> sweep_checks(const std::vector<PointResult>& /*results*/,
                                           const std::string& /*variant*/) const {

@@ -189,7 +189,7 @@ public:
     for (double k : c_.k_n)
       for (double e : c_.e_n)
         pts.push_back(
-            {fmt::format("kn{}.en{:.1f}", stiffness_label(k), e), {{"k_n", k}, {"e_n", e}}});
+            {fmt::format("kn{}.en{:.1f}", stiffness_label(k), e), {{"k_n", k}, {"e_n", e}}, {}});
     return pts;
   }
 
@@ -242,6 +242,8 @@ public:
       fill_default(result, v, contact, h0, r, apex);
     return result;
   }
+
+  bool has_sweep_checks() const override { return true; }
 
   std::vector<Check> sweep_checks(const std::vector<PointResult>& results,
                                   const std::string& variant_name) const override {

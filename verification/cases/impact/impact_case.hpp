@@ -1,0 +1,15 @@
+#pragma once
+// The shared machinery of the impact cases (HEADON, SPHERE_PLANE): each case folder holds its
+// case.yaml and a factory that names its partner.
+#include "harness/case.hpp"
+
+#include <memory>
+#include <string>
+
+namespace vdem::verification {
+
+enum class ImpactPartner { IdenticalSphere, RigidPlane };
+
+std::unique_ptr<Case> make_impact_case(const std::string& case_yaml, ImpactPartner partner);
+
+} // namespace vdem::verification

@@ -1,0 +1,23 @@
+# A sphere striking a rigid plane without gravity (Chung and Ooi 2011, test 2).
+# Read by impact/impact_case.cpp; tolerances are explained in README.md beside this file.
+name: SPHERE_PLANE
+requirement: >-
+  A sphere striking a rigid plane without gravity shall rebound with the restitution of its normal
+  law within 1e-3, and with the contact time, maximum overlap and maximum force of the analytic
+  solution (Hertz with E* = E / (1 - nu^2), R* = R, m* = m: Chung and Ooi test 2; or the linear
+  spring-dashpot) within 0.1 %.
+source: Chung and Ooi 2011 (Granular Matter 13:643), test 2; references.md sections 2, 5 and 6
+# Aluminium alloy sphere, R = 0.1 m, 0.2 m/s onto a rigid plane (Chung and Ooi test 2).
+sphere: {radius: 0.1, density: 2699.0, youngs_modulus: 7.0e10, poisson_ratio: 0.3, speed: 0.2}
+lsd_stiffness: 1.0e8        # N/m, for the linear spring-dashpot points
+integrator: velocity_verlet
+steps_per_contact: 2000     # dt = (analytic contact time) / this
+tolerances:
+  restitution_absolute: 1.0e-3
+  relative_error: 1.0e-3
+points:
+  - {label: hertz.e1.0, law: hertz, e_n: 1.0}
+  - {label: hertz.e0.8, law: hertz, e_n: 0.8}
+  - {label: hertz.e0.3, law: hertz, e_n: 0.3}
+  - {label: lsd.e1.0, law: linear_spring_dashpot, e_n: 1.0}
+  - {label: lsd.e0.8, law: linear_spring_dashpot, e_n: 0.8}

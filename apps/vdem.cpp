@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -73,6 +74,113 @@ template <class Engine> void print_summary(const Engine& e, double seconds) {
     fmt::print("  particle {}: x = [{:.9g}, {:.9g}, {:.9g}] m, v = [{:.6g}, {:.6g}, {:.6g}] m/s\n",
                p.id[i], p.position[i].x(), p.position[i].y(), p.position[i].z(), p.velocity[i].x(),
                p.velocity[i].y(), p.velocity[i].z());
+}
+
+// Scene state -> a new Scene starting from it (positions and velocities), so that every timed
+// configuration starts from the same settled state.
+Scene scene_from_state(const Scene& base, const Particles& p) {
+  Scene s = base;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    s.particles[i].position = p.position[i];
+    s.particles[i].velocity = p.velocity[i];
+  }
+  s.allow_initial_wall_overlap = true; // a settled bed touches its walls
+  return s;
+}
+
+struct BenchRow {
+  std::string search;
+  int threads;
+  long steps;
+  double seconds;
+  Particles end;
+};
+
+BenchRow time_segment(const Scene& s, long steps) {
+  BenchRow row{"", resolve_threads(s), steps, 0.0, {}};
+  Simulation sim = compose(s);
+  std::visit(
+      [&](auto& e) {
+        row.search = std::decay_t<decltype(e.forces().search())>::name;
+        const auto start = std::chrono::steady_clock::now();
+        e.run(static_cast<double>(steps) * e.dt() * (1.0 + 1e-12));
+        row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        row.end = e.particles();
+      },
+      sim);
+  return row;
+}
+
+// Settles a scene for `settle` steps, then times `steps` more from that state for each search
+// and thread count. Prints one line per configuration; JSON lines with --json.
+int bench_scene(const std::string& file, long settle, long steps, const std::vector<std::string>& searches,
+                const std::vector<int>& threads, long all_pairs_steps, bool json) {
+  Scene scene = load_scene(file);
+  Particles state = make_particles(scene);
+  if (settle > 0) {
+    Scene s = scene;
+    s.neighbor_search.method = NeighborMethod::VerletList;
+    const BenchRow r = time_segment(s, settle);
+    state = r.end;
+    if (!json)
+      fmt::print("settled {} steps in {:.2f} s ({} threads)\n", settle, r.seconds, r.threads);
+  }
+  const Scene start = scene_from_state(scene, state);
+  const double n = static_cast<double>(state.size());
+  std::optional<Particles> one_thread;
+  for (const std::string& name : searches) {
+    for (int t : threads) {
+      Scene s = start;
+      s.threads = t;
+      if (name == "all_pairs")
+        s.neighbor_search.method = NeighborMethod::AllPairs;
+      else if (name == "cell_list")
+        s.neighbor_search.method = NeighborMethod::CellList;
+      else if (name == "verlet_list")
+        s.neighbor_search.method = NeighborMethod::VerletList;
+      else
+        throw std::invalid_argument("vdem bench: unknown search '" + name + "'");
+      const long k = name == "all_pairs" ? std::min(steps, all_pairs_steps) : steps;
+      const BenchRow r = time_segment(s, k);
+      double diff = 0.0; // largest position difference from the one-thread Verlet run
+      if (name == "verlet_list" && t == 1)
+        one_thread = r.end;
+      if (name == "verlet_list" && one_thread && t != 1)
+        for (std::size_t i = 0; i < r.end.size(); ++i)
+          diff = std::max(diff, (r.end.position[i] - one_thread->position[i]).cwiseAbs().maxCoeff());
+      const double per_step = r.seconds / static_cast<double>(k);
+      if (json)
+        fmt::print("{{\"search\": \"{}\", \"threads\": {}, \"steps\": {}, \"seconds\": {:.6g}, "
+                   "\"seconds_per_step\": {:.6g}, \"particle_steps_per_second\": {:.6g}, "
+                   "\"max_position_difference_vs_1_thread\": {:.3g}, \"particles\": {}}}\n",
+                   r.search, r.threads, k, r.seconds, per_step, n / per_step, diff, state.size());
+      else
+        fmt::print("{:<12} {} thread(s): {:>7} steps {:8.3f} s  {:.4g} s/step  {:.4g} particle-steps/s"
+                   "{}\n",
+                   r.search, r.threads, k, r.seconds, per_step, n / per_step,
+                   diff > 0 ? fmt::format("  (max |dx| vs 1 thread {:.2g} m)", diff) : "");
+    }
+  }
+  // Threads change only the order of a few sums: over a few steps the runs agree to round-off
+  // (over thousands, a granular flow's chaos amplifies that difference).
+  if (std::find(threads.begin(), threads.end(), 1) != threads.end() && threads.size() > 1) {
+    Scene s = start;
+    s.neighbor_search.method = NeighborMethod::VerletList;
+    s.threads = 1;
+    const BenchRow a = time_segment(s, 20);
+    s.threads = *std::max_element(threads.begin(), threads.end());
+    const BenchRow b = time_segment(s, 20);
+    double diff = 0.0;
+    for (std::size_t i = 0; i < a.end.size(); ++i)
+      diff = std::max(diff, (a.end.position[i] - b.end.position[i]).cwiseAbs().maxCoeff());
+    if (json)
+      fmt::print("{{\"round_off_check_steps\": 20, \"threads\": {}, \"max_position_difference\": {:.3g}}}\n",
+                 s.threads, diff);
+    else
+      fmt::print("after 20 steps, {} threads vs 1: largest position difference {:.3g} m\n", s.threads,
+                 diff);
+  }
+  return 0;
 }
 
 volatile std::sig_atomic_t g_interrupted = 0;
@@ -149,6 +257,20 @@ int main(int argc, char** argv) {
   run->add_option("scene", scene_file, "scene YAML file")->required();
   run->add_option("--output-dir", output_dir, "folder for the scene's outputs");
 
+  auto* bench = app.add_subcommand("bench", "time a scene for each neighbour search and thread count");
+  std::string bench_file;
+  long settle = 0, bench_steps = 1000, all_pairs_steps = 50;
+  std::vector<std::string> searches{"verlet_list", "cell_list", "all_pairs"};
+  std::vector<int> thread_counts{1, 2};
+  bool json = false;
+  bench->add_option("scene", bench_file, "scene YAML file")->required();
+  bench->add_option("--settle", settle, "untimed steps first (from the scene's state)");
+  bench->add_option("--steps", bench_steps, "timed steps per configuration");
+  bench->add_option("--all-pairs-steps", all_pairs_steps, "timed steps for all_pairs (it is O(N^2))");
+  bench->add_option("--search", searches, "searches to time")->delimiter(',');
+  bench->add_option("--threads", thread_counts, "thread counts to time")->delimiter(',');
+  bench->add_flag("--json", json, "one JSON object per line");
+
   auto* ctest = app.add_subcommand("ctest-script", "write the CTest file of verification tests");
   ctest->group(""); // used by the build, not by people
   std::string ctest_file, exe;
@@ -161,6 +283,9 @@ int main(int argc, char** argv) {
     if (*run)
       return run_scene(scene_file,
                        output_dir.empty() ? std::nullopt : std::optional<std::string>(output_dir));
+    if (*bench)
+      return bench_scene(bench_file, settle, bench_steps, searches, thread_counts, all_pairs_steps,
+                         json);
     const Registry reg = make_registry(data_root);
     if (*list)
       return list_cases(reg);

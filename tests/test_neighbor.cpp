@@ -229,3 +229,36 @@ TEST(ElasticGas, EnergyBoundedInABox) {
       },
       sim);
 }
+
+TEST(ParallelForces, TwoThreadsEqualOneToRoundOff) {
+  // Enough particles for the threaded loops (core/parallel.hpp), settling under gravity.
+  Scene s = gas_scene(NeighborMethod::VerletList, true);
+  const Particles many = random_packing(6000, 0.2e-3, 0.3e-3, 0.01, 0.2, 11);
+  ASSERT_GE(many.size(), kParallelMinParticles);
+  s.particles.clear();
+  for (std::size_t i = 0; i < many.size(); ++i) {
+    const Vec3 x = many.position[i].cwiseMax(Vec3::Constant(0.3e-3));
+    s.particles.push_back({x, Vec3::Zero(), many.radius[i], 0});
+  }
+  s.gravity = Vec3(0, 0, -9.81);
+  s.contact.e_n = s.contact.e_n_wall = 0.5;
+  std::vector<Particles> end;
+  long contacts = 0;
+  for (int threads : {1, 2}) {
+    s.threads = threads;
+    Simulation sim = compose(s);
+    std::visit(
+        [&](auto& e) {
+          e.run(300 * e.dt() * (1 + 1e-12));
+          end.push_back(e.particles());
+        },
+        sim);
+  }
+  for (int c : end[0].contacts)
+    contacts += c;
+  EXPECT_GT(contacts, 1000); // a dense, touching packing: the threads share contacts
+  double worst = 0.0;
+  for (std::size_t i = 0; i < end[0].size(); ++i)
+    worst = std::max(worst, (end[0].position[i] - end[1].position[i]).cwiseAbs().maxCoeff());
+  EXPECT_LE(worst, 1e-15); // m: the order of a few sums, nothing more
+}

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages vdem needs that are not installed yet (sudo where not root).
+# tools/install-deps.sh --bench adds what the benchmarks run against (LAMMPS).
 set -euo pipefail
 
 packages=(
@@ -9,11 +10,17 @@ packages=(
   libfmt-dev                # formatting (g++ 12 has no std::format)
   libcli11-dev              # command-line parsing
   libgtest-dev              # unit tests
+  libbenchmark-dev          # micro-benchmarks
   python3-matplotlib        # plots
   paraview-dev              # VTK (ParaView's build of it) for writing .vtp/.pvd
   paraview python3-paraview # ParaView and pvbatch, to open and render what we write
   xvfb xauth                # headless rendering: xvfb-run pvbatch ...
 )
+
+# --bench: also the peers the benchmarks race (LAMMPS, with MPI for 2 ranks).
+if [ "${1:-}" = "--bench" ]; then
+  packages+=(lammps openmpi-bin)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

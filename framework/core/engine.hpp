@@ -2,11 +2,15 @@
 // The step loop, templated on the integrator and the force model so that both are fixed at
 // compile time inside it. Checks after every step that the run is still physical and stops with
 // an InstabilityError that says what went wrong.
+#include "core/parallel.hpp"
 #include "core/particles.hpp"
 
 #include <fmt/format.h>
 
 #include <cmath>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -35,6 +39,10 @@ public:
 
   // Advances to t_end (or until observer(*this) returns false after a step).
   template <class Observer> void run(double t_end, Observer&& observer) {
+#ifdef _OPENMP
+    if (p_.size() >= kParallelMinParticles)
+      omp_set_num_threads(forces_.threads()); // every particle loop of this run uses these
+#endif
     const long last = static_cast<long>(std::llround((t_end - t0_) / dt_));
     while (steps_ < last) {
       integrator_.step(p_, dt_, [this] { forces_.evaluate(p_); });
@@ -66,9 +74,18 @@ private:
   // One pass: a NaN or infinity anywhere in the state makes the kinetic energy non-finite.
   void check_health() const {
     double ke = 0.0, position_sum = 0.0;
-    for (std::size_t i = 0; i < p_.size(); ++i) {
-      ke += p_.mass[i] * p_.velocity[i].squaredNorm();
-      position_sum += p_.position[i].sum();
+    const std::size_t n = p_.size();
+    if (n >= kParallelMinParticles) {
+#pragma omp parallel for schedule(static) reduction(+ : ke, position_sum)
+      for (std::size_t i = 0; i < n; ++i) {
+        ke += p_.mass[i] * p_.velocity[i].squaredNorm();
+        position_sum += p_.position[i].sum();
+      }
+    } else {
+      for (std::size_t i = 0; i < n; ++i) {
+        ke += p_.mass[i] * p_.velocity[i].squaredNorm();
+        position_sum += p_.position[i].sum();
+      }
     }
     ke *= 0.5;
     if (!std::isfinite(ke) || !std::isfinite(position_sum))

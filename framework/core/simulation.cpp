@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdint>
 #include <limits>
 #include <utility>
 
@@ -19,16 +21,43 @@ double lightest_mass(const Particles& p) {
                   : std::numeric_limits<double>::infinity();
 }
 
-// Upper bound on the kinetic energy a healthy run can reach: the initial kinetic energy plus the
-// potential energy released by falling to the lowest floor, with a factor 10 of margin. Without
-// a floor under gravity the bound is not finite and the check is off.
-EngineLimits make_limits(const Scene& scene, const Particles& p) {
+// Energy stored in a contact of overlap delta: k delta^2 / 2 (LSD), (8/15) E* sqrt(R*) delta^(5/2)
+// (Hertz, E* from the law's table).
+double stored_energy(const LinearSpringDashpot& law, double delta, double, int, int) {
+  return 0.5 * law.k_n * delta * delta;
+}
+double stored_energy(const Hertz& law, double delta, double r_eff, int a, int b) {
+  return 8.0 / 15.0 * law.estar[static_cast<std::size_t>(a * law.stride + b)] * std::sqrt(r_eff) *
+         std::pow(delta, 2.5);
+}
+
+// Upper bound on the kinetic energy a healthy run can reach: the initial kinetic energy, the
+// energy stored in contacts that start compressed, and the potential energy released by falling
+// to the lowest floor, with a factor 10 of margin. Without a floor under gravity the bound is not
+// finite and the check is off.
+template <class Law>
+EngineLimits make_limits(const Scene& scene, const Particles& p, const std::pair<Law, Law>& laws) {
   EngineLimits limits;
-  double ke = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    ke += 0.5 * p.mass[i] * p.velocity[i].squaredNorm();
+  double energy = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    energy += 0.5 * p.mass[i] * p.velocity[i].squaredNorm();
+    for (const PlaneWall& w : scene.walls)
+      if (const double d = w.overlap(p.position[i], p.radius[i]); d > 0.0)
+        energy += stored_energy(laws.second, d, p.radius[i], p.material[i], 0);
+  }
+  if (p.size() > 1) {
+    CellGrid grid;
+    HalfList list;
+    build_half_list(p, 0.0, grid, list);
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (std::uint32_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+        const std::uint32_t j = list.neighbors[k];
+        const double d = p.radius[i] + p.radius[j] - (p.position[i] - p.position[j]).norm();
+        const double r_eff = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
+        energy += stored_energy(laws.first, d, r_eff, p.material[i], p.material[j]);
+      }
+  }
   const double g = scene.gravity.norm();
-  double potential = 0.0;
   if (g > 0.0) {
     const Vec3 down = scene.gravity / g;
     const PlaneWall* floor = nullptr;
@@ -38,11 +67,10 @@ EngineLimits make_limits(const Scene& scene, const Particles& p) {
     if (!floor)
       return limits;
     for (std::size_t i = 0; i < p.size(); ++i)
-      potential += p.mass[i] * g * std::max(0.0, floor->signed_distance(p.position[i]));
+      energy += p.mass[i] * g * std::max(0.0, floor->signed_distance(p.position[i]));
   }
-  const double bound = 10.0 * (ke + potential);
-  if (bound > 0.0)
-    limits.max_kinetic_energy = bound;
+  if (energy > 0.0)
+    limits.max_kinetic_energy = 10.0 * energy;
   return limits;
 }
 
@@ -72,7 +100,7 @@ std::pair<Hertz, Hertz> hertz_laws(const Scene& scene) {
 template <class Integrator, class Law, class Search>
 Simulation build(const Scene& scene, Particles particles, double dt, const std::pair<Law, Law>& laws,
                  Search search) {
-  EngineLimits limits = make_limits(scene, particles);
+  EngineLimits limits = make_limits(scene, particles, laws);
   return Engine<Integrator, ContactForces<Law, Search>>(
       std::move(particles),
       ContactForces<Law, Search>(laws.first, laws.second, scene.walls, scene.gravity,

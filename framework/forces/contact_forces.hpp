@@ -3,6 +3,7 @@
 // the neighbour search: both are chosen once per run, so the loops hold no virtual call, lookup
 // or string compare. Each pair's force is computed once and applied to both particles.
 #include "core/particles.hpp"
+#include "integrators/integrators.hpp"
 #include "neighbor/neighbor_search.hpp"
 #include "walls/plane.hpp"
 
@@ -26,10 +27,10 @@ public:
   // Sets p.force (contacts only), p.acceleration (force / m + g) and p.contacts.
   void evaluate(Particles& p) {
     const std::size_t n = p.size();
-    for (std::size_t i = 0; i < n; ++i) {
+    for_each_index(n, [&](std::size_t i) {
       p.force[i].setZero();
       p.contacts[i] = 0;
-    }
+    });
     deepest_wall_overlap_ratio_ = 0.0;
     if constexpr (Search::has_pairs) {
       if (search_.update(p))
@@ -42,8 +43,9 @@ public:
         for (const PlaneWall& w : walls_)
           wall_contact(p, i, w);
     }
-    for (std::size_t i = 0; i < n; ++i)
+    for_each_index(n, [&](std::size_t i) {
       p.acceleration[i] = p.force[i] * p.inv_mass[i] + gravity_;
+    });
   }
 
   // Largest wall overlap / radius at the last evaluation; >= 1 means a centre crossed a wall.
@@ -81,8 +83,14 @@ private:
               {static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(k)});
   }
 
-  // One row of the half list: forces on i and on its partners j > i, into (f, c).
-  void pair_row(const Particles& p, std::size_t i, const HalfList& list, Vec3* f, int* c) const {
+  // Row i of the half list: forces between i and its partners j > i. Forces on j below
+  // `direct_end` go straight into (f, c); the others are queued in `ghosts` for later.
+  struct Ghost {
+    std::uint32_t j;
+    Vec3 f;
+  };
+  void pair_row(const Particles& p, std::size_t i, const HalfList& list, Vec3* f, int* c,
+                std::size_t direct_end, std::vector<Ghost>* ghosts) const {
     const Vec3 xi = p.position[i], vi = p.velocity[i];
     const double ri = p.radius[i], mi = p.mass[i];
     const int ai = p.material[i];
@@ -102,9 +110,13 @@ private:
                                        p.material[j]) *
                        nrm;
       f[i] += fij;
-      f[j] -= fij;
       ++c[i];
-      ++c[j];
+      if (j < direct_end) {
+        f[j] -= fij;
+        ++c[j];
+      } else {
+        ghosts->push_back({j, -fij});
+      }
     }
   }
 
@@ -112,33 +124,32 @@ private:
     const HalfList& list = search_.pairs();
     const std::size_t n = p.size();
 #ifdef _OPENMP
-    // Two or more threads: each sums into its own buffer, then the buffers are added in thread
-    // order, so a run is repeatable and equals one thread's up to round-off.
-    if (threads_ > 1 && n >= 1024) {
-      thread_force_.resize(static_cast<std::size_t>(threads_));
-      thread_contacts_.resize(static_cast<std::size_t>(threads_));
+    // Threads take contiguous blocks of rows. Since j > i, a thread's forces on particles past
+    // its block are the only ones another thread could also touch: those are queued and added
+    // after the loop, in thread order. So a run is repeatable, and equals one thread's up to
+    // the order of a few sums.
+    if (threads_ > 1 && n >= kParallelMinParticles) {
+      ghosts_.resize(static_cast<std::size_t>(threads_));
 #pragma omp parallel num_threads(threads_)
       {
         const auto t = static_cast<std::size_t>(omp_get_thread_num());
-        std::vector<Vec3>& f = thread_force_[t];
-        std::vector<int>& c = thread_contacts_[t];
-        f.assign(n, Vec3::Zero());
-        c.assign(n, 0);
-#pragma omp for schedule(static)
-        for (std::size_t i = 0; i < n; ++i)
-          pair_row(p, i, list, f.data(), c.data());
-#pragma omp for schedule(static)
-        for (std::size_t i = 0; i < n; ++i)
-          for (std::size_t u = 0; u < thread_force_.size(); ++u) {
-            p.force[i] += thread_force_[u][i];
-            p.contacts[i] += thread_contacts_[u][i];
-          }
+        const auto nt = static_cast<std::size_t>(omp_get_num_threads());
+        const std::size_t begin = n * t / nt, end = n * (t + 1) / nt;
+        std::vector<Ghost>& g = ghosts_[t];
+        g.clear();
+        for (std::size_t i = begin; i < end; ++i)
+          pair_row(p, i, list, p.force.data(), p.contacts.data(), end, &g);
       }
+      for (const std::vector<Ghost>& g : ghosts_)
+        for (const Ghost& h : g) {
+          p.force[h.j] += h.f;
+          ++p.contacts[h.j];
+        }
       return;
     }
 #endif
     for (std::size_t i = 0; i < n; ++i)
-      pair_row(p, i, list, p.force.data(), p.contacts.data());
+      pair_row(p, i, list, p.force.data(), p.contacts.data(), n, nullptr);
   }
 
   Law pair_law_;
@@ -148,8 +159,7 @@ private:
   Search search_;
   int threads_;
   std::vector<WallCandidate> wall_candidates_;
-  std::vector<std::vector<Vec3>> thread_force_;
-  std::vector<std::vector<int>> thread_contacts_;
+  std::vector<std::vector<Ghost>> ghosts_;
   double deepest_wall_overlap_ratio_ = 0.0;
 };
 

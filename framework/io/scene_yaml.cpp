@@ -8,9 +8,10 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
-#include <set>
 #include <sstream>
+#include <set>
 
 namespace vdem {
 
@@ -148,7 +149,46 @@ void read_walls(const YamlReader& r, const YAML::Node& n, Scene& s) {
   }
 }
 
+// particles: {file: x_y_z_r.txt, material: name}: one particle a line (x y z r, m; '#' starts
+// a comment), at rest, for scenes of many particles. The path is relative to the scene file.
+void read_particle_file(const YamlReader& r, const YAML::Node& n, Scene& s) {
+  r.allow_keys(n, "particles", {"file", "material"});
+  const std::string rel = r.text(r.child(n, "particles", "file"), "particles.file");
+  const std::string mat = r.text(r.child(n, "particles", "material"), "particles.material");
+  int material = -1;
+  for (std::size_t m = 0; m < s.materials.size(); ++m)
+    if (s.materials[m].name == mat)
+      material = static_cast<int>(m);
+  if (material < 0)
+    r.fail("particles.material", fmt::format("unknown material '{}'", mat), n["material"]);
+  const std::filesystem::path path = std::filesystem::path(r.file()).parent_path() / rel;
+  std::ifstream in(path);
+  if (!in)
+    r.fail("particles.file", fmt::format("cannot open '{}'", path.string()), n["file"]);
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty() || line[0] == '#')
+      continue;
+    std::istringstream ls(line);
+    ParticleSpec p;
+    if (!(ls >> p.position.x() >> p.position.y() >> p.position.z() >> p.radius) ||
+        !(p.radius > 0.0))
+      r.fail("particles.file",
+             fmt::format("{}:{}: expected 'x y z r' with r > 0", path.string(), number), n["file"]);
+    p.material = material;
+    s.particles.push_back(p);
+  }
+  if (s.particles.empty())
+    r.fail("particles.file", fmt::format("'{}' holds no particles", path.string()), n["file"]);
+}
+
 void read_particles(const YamlReader& r, const YAML::Node& n, Scene& s) {
+  if (n.IsMap()) {
+    read_particle_file(r, n, s);
+    return;
+  }
   if (!n.IsSequence() || n.size() == 0)
     r.fail("particles", "must be a non-empty list of {position, radius, material}", n);
   for (std::size_t i = 0; i < n.size(); ++i) {
@@ -239,7 +279,7 @@ void read_outputs(const YamlReader& r, const YAML::Node& n, Scene& s) {
 Scene read_scene(const YamlReader& r, const YAML::Node& root) {
   r.allow_keys(root, "",
                {"gravity", "materials", "contact", "walls", "particles", "integrator", "time_step",
-                "end_time", "outputs"});
+                "end_time", "outputs", "neighbor_search", "threads", "allow_initial_wall_overlap"});
   Scene s;
   s.source = r.file();
   if (root["gravity"])

@@ -1,5 +1,7 @@
 #include "neighbor/neighbor_search.hpp"
 
+#include "core/parallel.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -89,12 +91,17 @@ void build_half_list_all_pairs(const Particles& p, double skin, HalfList& list) 
 bool VerletListSearch::update(const Particles& p) {
   bool rebuild = builds_ == 0 || built_at_.size() != p.size();
   if (!rebuild) {
-    const double limit = 0.25 * skin_ * skin_; // (skin / 2)^2
-    for (std::size_t i = 0; i < p.size(); ++i)
-      if ((p.position[i] - built_at_[i]).squaredNorm() > limit) {
-        rebuild = true;
-        break;
-      }
+    double worst = 0.0; // largest squared displacement since the last build
+    const std::size_t n = p.size();
+    if (n >= kParallelMinParticles) {
+#pragma omp parallel for schedule(static) reduction(max : worst)
+      for (std::size_t i = 0; i < n; ++i)
+        worst = std::max(worst, (p.position[i] - built_at_[i]).squaredNorm());
+    } else {
+      for (std::size_t i = 0; i < n; ++i)
+        worst = std::max(worst, (p.position[i] - built_at_[i]).squaredNorm());
+    }
+    rebuild = worst > 0.25 * skin_ * skin_; // moved more than half the skin
   }
   if (!rebuild)
     return false;

@@ -1,0 +1,136 @@
+#!/usr/bin/env python3
+"""The many-particle settling benchmark: vdem and LAMMPS on the same scene, in one run.
+
+    tools/bench/settling.py                      # N = 10,000, landing segment (steps 20k-30k)
+    tools/bench/settling.py --segment settled    # the settled bed (steps 50k-60k)
+    tools/bench/settling.py --n 50000            # L = 45 d
+
+Scene and LAMMPS inputs: bench/settling/ (copied from the project's shared bench-settling
+definition). Both codes start from the same generated lattice, settle untimed to the start of
+the segment, then time the segment: vdem by `vdem bench` for each neighbour search and thread
+count, LAMMPS by its own loop timer on 1 and 2 MPI ranks. Prints particle-steps per second and
+the ratios. Needs the Debian packages lammps and openmpi-bin (tools/install-deps.sh --bench).
+"""
+import argparse
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+BENCH = os.path.join(ROOT, "bench", "settling")
+SEGMENTS = {"landing": (20000, 10000), "settled": (50000, 10000)}
+
+
+def params():
+    out = subprocess.run([sys.executable, os.path.join(BENCH, "params.py")], check=True,
+                         capture_output=True, text=True).stdout
+    return dict(line.split("=") for line in out.split())
+
+
+def run(cmd, cwd, log):
+    with open(log, "w") as f:
+        r = subprocess.run(cmd, cwd=cwd, stdout=f, stderr=subprocess.STDOUT)
+    if r.returncode != 0:
+        sys.exit(f"settling.py: {' '.join(cmd)} failed (exit {r.returncode}); see {log}")
+    return open(log).read()
+
+
+def lammps(work, data, p, L, settle, steps, ranks):
+    lmp = shutil.which("lmp")
+    if not lmp:
+        sys.exit("settling.py: LAMMPS (lmp) not found: tools/install-deps.sh --bench installs it")
+    common = ["-var", "kn", p["KN"], "-var", "etapp", p["ETAPP"], "-var", "etapw", p["ETAPW"],
+              "-var", "dt", p["DT"], "-var", "L", str(L), "-var", "thermo", "10000", "-log", "none"]
+    mpi = ["mpirun", "--allow-run-as-root", "-np", str(ranks), "--bind-to", "core"] if ranks > 1 else []
+    tag = f"lmp{ranks}"
+    for f in ("common.lmp", "in.settle.lmp", "in.timed.lmp"):
+        shutil.copy(os.path.join(BENCH, f), work)
+    run(mpi + [lmp, "-in", "in.settle.lmp", "-var", "data", data, "-var", "nsettle", str(settle),
+               "-var", "tag", tag + "_settle"] + common, work, os.path.join(work, tag + "_settle.log"))
+    out = run(mpi + [lmp, "-in", "in.timed.lmp", "-var", "rst", tag + "_settle.restart",
+                     "-var", "nrun", str(steps), "-var", "tag", tag + "_timed"] + common,
+              work, os.path.join(work, tag + "_timed.log"))
+    m = re.search(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms", out)
+    if not m:
+        sys.exit(f"settling.py: no 'Loop time' line in LAMMPS' output ({work}/{tag}_timed.log)")
+    seconds, nsteps, atoms = float(m.group(1)), int(m.group(3)), int(m.group(4))
+    return {"code": "LAMMPS", "search": "bin + skin", "threads": ranks, "steps": nsteps,
+            "seconds": seconds, "particle_steps_per_second": atoms * nsteps / seconds}
+
+
+def step_cost(vdem):
+    """DEM02's one-particle step, and with a second distant particle (bench/bench_step.cpp)."""
+    exe = os.path.join(os.path.dirname(os.path.dirname(vdem)), "bench", "vdem_bench_step")
+    if not os.path.exists(exe):
+        return []
+    out = subprocess.run([exe, "--benchmark_format=json", "--benchmark_min_time=0.2"], check=True,
+                         capture_output=True, text=True).stdout
+    return [(b["name"], b["time_per_step"] * 1e9) for b in json.loads(out)["benchmarks"]]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--n", type=int, default=10000, choices=[10000, 50000])
+    ap.add_argument("--segment", choices=sorted(SEGMENTS), default="landing")
+    ap.add_argument("--vdem", default=os.path.join(ROOT, "build", "apps", "vdem"))
+    ap.add_argument("--searches", default="verlet_list,cell_list,all_pairs")
+    ap.add_argument("--no-lammps", action="store_true")
+    a = ap.parse_args()
+    L_over_d = {10000: 20, 50000: 45}[a.n]
+    L = L_over_d * 1e-3
+    settle, steps = SEGMENTS[a.segment]
+    work = tempfile.mkdtemp(prefix="vdem_bench_")
+    subprocess.run([sys.executable, os.path.join(BENCH, "gen_scene.py"), str(a.n), str(L_over_d),
+                    "--prefix", os.path.join(work, "scene")], check=True, capture_output=True)
+    # The vdem scene: data/scenes/settling_10k.yaml with this N's particle file and walls.
+    scene = open(os.path.join(ROOT, "data", "scenes", "settling_10k.yaml")).read()
+    scene = scene.replace("settling_10k.xyzr", "scene.xyzr").replace("0.02", repr(L))
+    with open(os.path.join(work, "scene.yaml"), "w") as f:
+        f.write(scene)
+    p = params()
+    print(f"settling benchmark: N = {a.n}, L = {L_over_d} d, segment '{a.segment}' = steps "
+          f"{settle}-{settle + steps}, dt = {float(p['DT']):.4g} s; work folder {work}")
+    out = subprocess.run([a.vdem, "bench", os.path.join(work, "scene.yaml"), "--settle", str(settle),
+                          "--steps", str(steps), "--search", a.searches, "--threads", "1,2",
+                          "--all-pairs-steps", "20", "--json"],
+                         check=True, capture_output=True, text=True).stdout
+    lines = [json.loads(l) for l in out.splitlines() if l.startswith("{")]
+    rows = [dict(l, code="vdem") for l in lines if "search" in l]
+    round_off = [l for l in lines if "round_off_check_steps" in l]
+    if not a.no_lammps:
+        for ranks in (1, 2):
+            rows.append(lammps(work, os.path.join(work, "scene.data"), p, L, settle, steps, ranks))
+    print(f"\n{'code':<7} {'search':<12} {'threads':>7} {'steps':>6} {'s/step':>10} "
+          f"{'particle-steps/s':>17}")
+    for r in rows:
+        print(f"{r['code']:<7} {r['search']:<12} {r['threads']:>7} {r['steps']:>6} "
+              f"{r['seconds'] / r['steps']:>10.4g} {r['particle_steps_per_second']:>17.4g}")
+    costs = step_cost(a.vdem)
+    if costs:
+        print("\nDEM02 step cost (bench/bench_step.cpp; integrator 0 symplectic Euler, 1 velocity Verlet, "
+              "2 MFIX Adams-Bashforth):")
+        for name, ns in costs:
+            print(f"  {name:<45} {ns:8.1f} ns/step")
+    best = {(r["code"], r["threads"]): r for r in rows
+            if r["code"] == "LAMMPS" or r["search"] == "verlet_list"}
+    print()
+    for t in (1, 2):
+        if ("vdem", t) in best and ("LAMMPS", t) in best:
+            ratio = best[("vdem", t)]["particle_steps_per_second"] / best[("LAMMPS", t)]["particle_steps_per_second"]
+            print(f"vdem (verlet_list, {t} thread{'s' if t > 1 else ''}) / LAMMPS ({t} rank{'s' if t > 1 else ''}): "
+                  f"{ratio:.2f}x particle-steps per second")
+    if ("vdem", 1) in best and ("vdem", 2) in best:
+        v1, v2 = best[("vdem", 1)], best[("vdem", 2)]
+        print(f"vdem speed-up on 2 threads: {v2['particle_steps_per_second'] / v1['particle_steps_per_second']:.2f}x")
+    for r in round_off:
+        print(f"vdem {r['threads']} threads vs 1 after {r['round_off_check_steps']} steps: largest position "
+              f"difference {r['max_position_difference']:.3g} m (round-off; chaos amplifies it over "
+              f"thousands of steps)")
+
+
+if __name__ == "__main__":
+    main()

@@ -190,6 +190,9 @@ extern "C" void on_interrupt(int) {
 
 int run_scene(const std::string& file, const std::optional<std::string>& output_dir) {
   const Scene scene = load_scene(file);
+  if (scene.stability_check == Scene::StabilityPolicy::Warn)
+    for (const std::string& w : stability_problems(scene))
+      fmt::print(stderr, "warning: {}: {}\n", file, w);
   Simulation sim = compose(scene);
   const auto start = std::chrono::steady_clock::now();
   const auto seconds = [&] {

@@ -1,5 +1,6 @@
 add_library(vdem_framework
   core/simulation.cpp
+  core/stability.cpp
   neighbor/neighbor_search.cpp
   forces/linear_spring_dashpot.cpp
   io/scene_yaml.cpp

@@ -29,7 +29,9 @@ set(bad_scenes
   wrong_type "contact\\.k_n: must be a number"
   overlaps_floor "particles\\[0\\]\\.position: overlaps wall 'z_min'"
   outside_box "particles\\[0\\]\\.position: centre is outside the walls"
-  syntax_error ":[0-9]+: \\(syntax\\)")
+  syntax_error ":[0-9]+: \\(syntax\\)"
+  fast_impact "time_step: fast impact: a particle can move 1.5[0-9]* radii in one step"
+  unstable_step "time_step: unstable step: .*limit 1.93.*must be below")
 while(bad_scenes)
   list(POP_FRONT bad_scenes name regex)
   add_test(NAME cli.bad_scene.${name}
@@ -46,7 +48,7 @@ add_test(NAME cli.unreadable_scene
 add_test(NAME cli.unstable_run_exits_3
   COMMAND ${CMAKE_COMMAND}
           "-DCOMMAND=$<TARGET_FILE:vdem>;run;${CMAKE_CURRENT_SOURCE_DIR}/data/tunnelling.yaml"
-          -DEXPECT_CODE=3 "-DEXPECT_STDERR=unstable run at t = .*crossed a wall" -DONE_LINE=ON
+          -DEXPECT_CODE=3 "-DEXPECT_STDERR=unstable run at t = .*radii in one step" -DONE_LINE=ON
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
 add_test(NAME cli.unknown_case
   COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:vdem>;verify;DEM99" -DEXPECT_CODE=2

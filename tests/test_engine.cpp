@@ -82,8 +82,41 @@ TEST(Instability, ParticlePassingThroughTheFloorStopsTheRun) {
     std::visit([](auto& e) { e.run(1.0); }, sim);
     FAIL() << "no instability reported";
   } catch (const InstabilityError& e) {
+    EXPECT_NE(std::string(e.what()).find("1.48 radii in one step"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Instability, CentreThroughAWallStopsTheRun) {
+  // A very soft floor (k_n = 1 N/m) and small steps: nothing moves far in a step, but the
+  // particle sinks metres into the floor; the run must stop when its centre crosses the wall.
+  Scene s = parse_scene(kBounce, "bounce");
+  s.contact.k_n = s.contact.k_n_wall = 1.0;
+  s.time_step = {TimeStepSpec::Kind::Value, 1e-3};
+  Simulation sim = compose(s);
+  try {
+    std::visit([](auto& e) { e.run(5.0); }, sim);
+    FAIL() << "no instability reported";
+  } catch (const InstabilityError& e) {
     EXPECT_NE(std::string(e.what()).find("crossed a wall"), std::string::npos) << e.what();
   }
+}
+
+TEST(StabilityCheck, RefusesAStepAboveTheLimitAndNamesTheStepNeeded) {
+  Scene s = parse_scene(kBounce, "bounce");
+  s.time_step.value = 1e-3; // omega0 dt = sqrt(5e6 / 10.9) 1e-3 = 0.68 ... below 1.93: fine
+  EXPECT_NO_THROW(compose(s));
+  s.time_step.value = 3e-3; // omega0 dt = 2.03 > 1.93
+  try {
+    compose(s);
+    FAIL() << "not refused";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("limit 1.934"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("must be below 0.00285"), std::string::npos) << msg;
+  }
+  s.stability_check = Scene::StabilityPolicy::Warn;
+  EXPECT_EQ(stability_problems(s).size(), 1u);
+  EXPECT_NO_THROW(compose(s));
 }
 
 TEST(Instability, EnergyBlowUpStopsTheRun) {
@@ -95,6 +128,7 @@ TEST(Instability, EnergyBlowUpStopsTheRun) {
   s.contact.e_n = s.contact.e_n_wall = 1.0;
   s.integrator = IntegratorKind::AdamsBashforthMfix;
   s.time_step = {TimeStepSpec::Kind::FractionOfCollisionTime, 0.4};
+  s.stability_check = Scene::StabilityPolicy::Off; // the check before the run would refuse it
   Simulation sim = compose(s);
   try {
     std::visit([](auto& e) { e.run(10.0); }, sim);

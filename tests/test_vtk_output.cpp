@@ -161,11 +161,20 @@ TEST(OutputSchedule, EveryStepsAndEveryTime) {
 }
 
 TEST(VtkSeries, RunStoppedByAnErrorLeavesAWholeSeries) {
-  // The tunnelling scene goes unstable after a few steps; every frame written before that is
-  // listed in the collection and exists.
-  Scene s = load_scene(VDEM_DATA_ROOT "/tests/data/tunnelling.yaml");
+  // A particle sinking through a very soft floor goes unstable after some 400 steps; every frame
+  // written before that is listed in the collection and exists.
+  Scene s = parse_scene(R"(gravity: [0, 0, -9.81]
+materials: [{name: m, density: 2600}]
+contact: {k_n: 1.0, e_n: 0.9}
+walls: [{plane: {point: [0, 0, 0], normal: [0, 0, 1]}}]
+particles: [{position: [0, 0, 0.5], radius: 0.1, material: m}]
+integrator: velocity_verlet
+time_step: {value: 1.0e-3}
+end_time: 5.0
+)",
+                        "soft_floor");
   const fs::path dir = fresh_dir("vtk_stopped");
-  s.outputs.vtk = VtkOutput{dir.string(), {1, 0.0}, VtkEncoding::Binary};
+  s.outputs.vtk = VtkOutput{dir.string(), {20, 0.0}, VtkEncoding::Binary};
   SceneOutputs outputs(s, resolve_time_step(s), std::nullopt);
   Simulation sim = compose(s);
   EXPECT_THROW(std::visit(

@@ -25,6 +25,11 @@ public:
 struct EngineLimits {
   // Kinetic energy above which the run is declared blown up, J (infinite = no check).
   double max_kinetic_energy = std::numeric_limits<double>::infinity();
+  // A particle moving more than this many radii in one step stops the run: its contacts would be
+  // resolved in a step or two, or missed (a particle passing through a wall).
+  double max_travel_per_step = 0.5;
+  // What the scene's stability assessment says (the limit, the step needed): added to messages.
+  std::string advice;
 };
 
 template <class Integrator, class Forces> class Engine {
@@ -73,29 +78,40 @@ public:
 private:
   // One pass: a NaN or infinity anywhere in the state makes the kinetic energy non-finite.
   void check_health() const {
-    double ke = 0.0, position_sum = 0.0;
+    double ke = 0.0, position_sum = 0.0, travel2 = 0.0; // travel: (|v| dt / r)^2
     const std::size_t n = p_.size();
+    const double dt2 = dt_ * dt_;
     if (n >= kParallelMinParticles) {
-#pragma omp parallel for schedule(static) reduction(+ : ke, position_sum)
+#pragma omp parallel for schedule(static) reduction(+ : ke, position_sum) reduction(max : travel2)
       for (std::size_t i = 0; i < n; ++i) {
-        ke += p_.mass[i] * p_.velocity[i].squaredNorm();
+        const double v2 = p_.velocity[i].squaredNorm();
+        ke += p_.mass[i] * v2;
         position_sum += p_.position[i].sum();
+        travel2 = std::max(travel2, v2 * dt2 / (p_.radius[i] * p_.radius[i]));
       }
     } else {
       for (std::size_t i = 0; i < n; ++i) {
-        ke += p_.mass[i] * p_.velocity[i].squaredNorm();
+        const double v2 = p_.velocity[i].squaredNorm();
+        ke += p_.mass[i] * v2;
         position_sum += p_.position[i].sum();
+        travel2 = std::max(travel2, v2 * dt2 / (p_.radius[i] * p_.radius[i]));
       }
     }
     ke *= 0.5;
     if (!std::isfinite(ke) || !std::isfinite(position_sum))
-      fail(first_non_finite());
+      fail(first_non_finite(), true);
+    if (travel2 > limits_.max_travel_per_step * limits_.max_travel_per_step)
+      fail(fmt::format("a particle moves {:.3g} radii in one step (more than {}): fast impact, the "
+                       "step must be below {:.4g} s for that speed",
+                       std::sqrt(travel2), limits_.max_travel_per_step,
+                       dt_ * limits_.max_travel_per_step / std::sqrt(travel2)));
     if (forces_.deepest_wall_overlap_ratio() >= 1.0)
       fail("a particle centre has crossed a wall (overlap >= radius): the step is too large for "
            "the contact stiffness or the impact speed");
     if (ke > limits_.max_kinetic_energy)
       fail(fmt::format("kinetic energy {:.6g} J exceeds the bound {:.6g} J (energy blow-up)", ke,
-                       limits_.max_kinetic_energy));
+                       limits_.max_kinetic_energy),
+           true);
   }
   std::string first_non_finite() const {
     for (std::size_t i = 0; i < p_.size(); ++i)
@@ -103,9 +119,11 @@ private:
         return fmt::format("particle {} has a non-finite position or velocity", p_.id[i]);
     return "the kinetic energy is not finite";
   }
-  [[noreturn]] void fail(const std::string& what) const {
-    throw InstabilityError(fmt::format("unstable run at t = {:.9g} s (step {}, dt = {:.6g} s): {}",
-                                       time(), steps_, dt_, what));
+  // with_advice: the failure is the integrator's instability, so say what the limit is.
+  [[noreturn]] void fail(const std::string& what, bool with_advice = false) const {
+    throw InstabilityError(fmt::format("unstable run at t = {:.9g} s (step {}, dt = {:.6g} s): {}{}",
+                                       time(), steps_, dt_, what,
+                                       with_advice && !limits_.advice.empty() ? "; " + limits_.advice : ""));
   }
 
   Particles p_;

@@ -95,6 +95,9 @@ struct Scene {
   NeighborSearchSpec neighbor_search;
   int threads = 0; // force-loop threads; 0: OpenMP's default (OMP_NUM_THREADS)
   bool allow_initial_wall_overlap = false; // set-ups that start compressed (MFIX DEM03)
+  // Before a run: the step against the stiffest contact's stability limit, and the distance a
+  // particle can travel in a step. Refuse (an input error), warn, or skip.
+  enum class StabilityPolicy { Refuse, Warn, Off } stability_check = StabilityPolicy::Refuse;
   IntegratorKind integrator = IntegratorKind::VelocityVerlet;
   TimeStepSpec time_step;
   double end_time = 0.0; // s

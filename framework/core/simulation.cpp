@@ -1,5 +1,10 @@
 #include "core/simulation.hpp"
 
+#include "core/stability.hpp"
+#include "io/yaml_reader.hpp"
+
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -101,6 +106,8 @@ template <class Integrator, class Law, class Search>
 Simulation build(const Scene& scene, Particles particles, double dt, const std::pair<Law, Law>& laws,
                  Search search) {
   EngineLimits limits = make_limits(scene, particles, laws);
+  if (const StepAssessment a = assess_time_step(scene); a.applies)
+    limits.advice = a.describe(scene);
   return Engine<Integrator, ContactForces<Law, Search>>(
       std::move(particles),
       ContactForces<Law, Search>(laws.first, laws.second, scene.walls, scene.gravity,
@@ -223,7 +230,23 @@ double resolve_time_step(const Scene& scene) {
   return ts.value;
 }
 
+std::vector<std::string> stability_problems(const Scene& scene) {
+  std::vector<std::string> problems;
+  if (const StepAssessment a = assess_time_step(scene); !a.stable())
+    problems.push_back("unstable step: " + a.describe(scene));
+  if (const double travel = max_travel_per_step(scene); travel > kMaxTravelPerStep)
+    problems.push_back(fmt::format(
+        "fast impact: a particle can move {:.3g} radii in one step (more than {}), from its "
+        "initial speed and its fall to the floor: the step must be below {:.4g} s",
+        travel, kMaxTravelPerStep, resolve_time_step(scene) * kMaxTravelPerStep / travel));
+  return problems;
+}
+
 Simulation compose(const Scene& scene) {
+  if (scene.stability_check == Scene::StabilityPolicy::Refuse)
+    if (const auto problems = stability_problems(scene); !problems.empty())
+      throw InputError(scene.source, "time_step",
+                       problems.front() + " (stability_check: warn or off runs it anyway)");
   Particles particles = make_particles(scene);
   const double dt = resolve_time_step(scene);
   switch (scene.integrator) {

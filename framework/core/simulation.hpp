@@ -9,7 +9,9 @@
 #include "forces/linear_spring_dashpot.hpp"
 #include "integrators/integrators.hpp"
 
+#include <string>
 #include <variant>
+#include <vector>
 
 namespace vdem {
 
@@ -54,6 +56,11 @@ NeighborMethod resolve_neighbor_method(const Scene& scene);
 double resolve_skin(const Scene& scene);
 int resolve_threads(const Scene& scene);
 
+// What the stability check finds wrong with a scene's step (empty: nothing). compose refuses
+// such a scene under the Refuse policy; the command line prints them under Warn.
+std::vector<std::string> stability_problems(const Scene& scene);
+
+// Throws InputError for a scene its stability check refuses.
 Simulation compose(const Scene& scene);
 
 } // namespace vdem

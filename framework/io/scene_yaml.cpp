@@ -279,7 +279,8 @@ void read_outputs(const YamlReader& r, const YAML::Node& n, Scene& s) {
 Scene read_scene(const YamlReader& r, const YAML::Node& root) {
   r.allow_keys(root, "",
                {"gravity", "materials", "contact", "walls", "particles", "integrator", "time_step",
-                "end_time", "outputs", "neighbor_search", "threads", "allow_initial_wall_overlap"});
+                "end_time", "outputs", "neighbor_search", "threads", "allow_initial_wall_overlap",
+                "stability_check"});
   Scene s;
   s.source = r.file();
   if (root["gravity"])
@@ -295,6 +296,17 @@ Scene read_scene(const YamlReader& r, const YAML::Node& root) {
     s.threads = static_cast<int>(r.integer(root["threads"], "threads"));
     if (s.threads < 1)
       r.fail("threads", "must be >= 1", root["threads"]);
+  }
+  if (const YAML::Node c = root["stability_check"]) {
+    const std::string v = r.text(c, "stability_check");
+    if (v == "refuse")
+      s.stability_check = Scene::StabilityPolicy::Refuse;
+    else if (v == "warn")
+      s.stability_check = Scene::StabilityPolicy::Warn;
+    else if (v == "off")
+      s.stability_check = Scene::StabilityPolicy::Off;
+    else
+      r.fail("stability_check", fmt::format("must be refuse, warn or off, got '{}'", v), c);
   }
   if (const YAML::Node a = root["allow_initial_wall_overlap"]) {
     if (!a.IsScalar() || (a.Scalar() != "true" && a.Scalar() != "false"))

@@ -7,3 +7,6 @@ particles: [{position: [0, 0, 0.2], velocity: [0, 0, -50], radius: 0.1, material
 integrator: velocity_verlet
 time_step: {value: 3.0e-3}
 end_time: 1.0
+# The check before the run would refuse this step; switched off so that the run-time detection
+# is what is tested.
+stability_check: off

@@ -1,0 +1,137 @@
+#include "core/stability.hpp"
+
+#include "core/simulation.hpp"
+#include "integrators/integrators.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace vdem {
+
+namespace {
+
+// One step of the integrator on the oscillator (omega0 = 1, dt = w_dt) from a state, through the
+// integrator classes themselves. State: x, v, a (and a(n-1) for Adams-Bashforth).
+template <class Integrator> Eigen::MatrixXd step_matrix(double w_dt, double zeta) {
+  const bool multistep = std::is_same_v<Integrator, AdamsBashforthMfix>;
+  const int n = multistep ? 4 : 3;
+  Eigen::MatrixXd m(n, n);
+  for (int c = 0; c < n; ++c) {
+    Particles p;
+    p.add(Vec3::Zero(), Vec3::Zero(), 1.0, 1.0, 0, 0);
+    Integrator integ;
+    const Eigen::VectorXd e = Eigen::VectorXd::Unit(n, c);
+    p.position[0].x() = e[0];
+    p.velocity[0].x() = e[1];
+    p.acceleration[0].x() = e[2];
+    if constexpr (std::is_same_v<Integrator, AdamsBashforthMfix>)
+      integ.previous_acceleration = {Vec3(e[3], 0, 0)};
+    integ.step(p, w_dt, [&] {
+      p.acceleration[0].x() = -p.position[0].x() - 2.0 * zeta * p.velocity[0].x();
+    });
+    m(0, c) = p.position[0].x();
+    m(1, c) = p.velocity[0].x();
+    m(2, c) = p.acceleration[0].x();
+    if constexpr (std::is_same_v<Integrator, AdamsBashforthMfix>)
+      m(3, c) = integ.previous_acceleration[0].x();
+  }
+  return m;
+}
+
+double spectral_radius(const Eigen::MatrixXd& m) {
+  return Eigen::EigenSolver<Eigen::MatrixXd>(m, false).eigenvalues().cwiseAbs().maxCoeff();
+}
+
+} // namespace
+
+double amplification(IntegratorKind integrator, double w_dt, double zeta) {
+  switch (integrator) {
+  case IntegratorKind::SymplecticEuler:
+    return spectral_radius(step_matrix<SymplecticEuler>(w_dt, zeta));
+  case IntegratorKind::VelocityVerlet:
+    return spectral_radius(step_matrix<VelocityVerlet>(w_dt, zeta));
+  case IntegratorKind::AdamsBashforthMfix:
+    return spectral_radius(step_matrix<AdamsBashforthMfix>(w_dt, zeta));
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+double growth_per_contact(IntegratorKind integrator, double w_dt, double zeta) {
+  return std::pow(amplification(integrator, w_dt, zeta), std::numbers::pi / w_dt);
+}
+
+double stability_limit(IntegratorKind integrator, double zeta) {
+  const auto stable = [&](double w) { return growth_per_contact(integrator, w, zeta) <= 1.01; };
+  // Scan up from a small step to the first unstable one, then bisect.
+  double lo = 1e-3, hi = lo;
+  while (hi < 8.0 && stable(hi)) {
+    lo = hi;
+    hi *= 1.05;
+  }
+  if (hi >= 8.0)
+    return hi;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (stable(mid) ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+StepAssessment assess_time_step(const Scene& s) {
+  StepAssessment a;
+  if (s.contact.law != NormalLaw::LinearSpringDashpot || s.particles.empty())
+    return a;
+  const Particles p = make_particles(s);
+  double m = std::numeric_limits<double>::infinity();
+  for (double mi : p.mass)
+    m = std::min(m, mi);
+  const auto consider = [&](double k, double e, double m_eff) {
+    const double w = std::sqrt(k / m_eff);
+    const double zeta = damping_ratio_from_restitution(e);
+    const double limit = stability_limit(s.integrator, zeta);
+    const double dt = resolve_time_step(s);
+    // Keep the contact closest to its limit.
+    if (!a.applies || w * dt / limit > a.omega0_dt / a.limit) {
+      a.applies = true;
+      a.omega0 = w;
+      a.zeta = zeta;
+      a.omega0_dt = w * dt;
+      a.limit = limit;
+      a.max_stable_dt = limit / w;
+    }
+  };
+  if (!s.walls.empty())
+    consider(s.contact.k_n_wall, s.contact.e_n_wall, m);
+  if (scene_has_pair_contacts(s))
+    consider(s.contact.k_n, s.contact.e_n, 0.5 * m);
+  return a;
+}
+
+std::string StepAssessment::describe(const Scene& s) const {
+  return fmt::format("the stiffest contact (omega0 = {:.6g} rad/s, damping ratio {:.3g}) has "
+                     "omega0 dt = {:.4g} against {}'s stable limit {:.4g}: the step must be below "
+                     "{:.4g} s",
+                     omega0, zeta, omega0_dt, to_string(s.integrator), limit, max_stable_dt);
+}
+
+double max_travel_per_step(const Scene& s) {
+  const double dt = resolve_time_step(s);
+  const double g = s.gravity.norm();
+  const PlaneWall* floor = nullptr;
+  if (g > 0.0)
+    for (const PlaneWall& w : s.walls)
+      if (w.normal.dot(s.gravity / g) < -0.999)
+        floor = &w;
+  double worst = 0.0;
+  for (const ParticleSpec& ps : s.particles) {
+    const double fall = floor ? std::max(0.0, floor->signed_distance(ps.position) - ps.radius) : 0.0;
+    worst = std::max(worst, std::sqrt(ps.velocity.squaredNorm() + 2.0 * g * fall) * dt / ps.radius);
+  }
+  return worst;
+}
+
+} // namespace vdem

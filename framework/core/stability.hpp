@@ -1,0 +1,42 @@
+#pragma once
+// Stability of the integrators on a linear contact, from the integrators' own code: one step of
+// the damped oscillator x'' = -omega0^2 x - 2 zeta omega0 x' is a linear map of the state, whose
+// spectral radius rho says how much an oscillation grows per step. A step is called stable when
+// an oscillation grows by at most 1 % over a natural half-period pi/omega0 (one contact), i.e.
+// rho^(pi / (omega0 dt)) <= 1.01: for velocity Verlet and symplectic Euler this is the classic
+// omega0 dt <= 2 (sqrt(1 + zeta^2) - zeta) (references.md section 4); MFIX's Adams-Bashforth,
+// which grows at every step without damping, gets a finite practical limit.
+#include "core/scene.hpp"
+
+#include <string>
+
+namespace vdem {
+
+// Spectral radius of one step at omega0 dt = w_dt and damping ratio zeta.
+double amplification(IntegratorKind integrator, double w_dt, double zeta);
+// Growth of an oscillation over one natural half-period, rho^(pi / w_dt).
+double growth_per_contact(IntegratorKind integrator, double w_dt, double zeta);
+// The largest omega0 dt for which growth_per_contact <= 1.01.
+double stability_limit(IntegratorKind integrator, double zeta);
+
+struct StepAssessment {
+  bool applies = false;   // false: no linear contact to judge (Hertz, or no contact possible)
+  double omega0 = 0.0;    // of the stiffest contact, rad/s
+  double zeta = 0.0;      // its damping ratio
+  double omega0_dt = 0.0; // the scene's step in those units
+  double limit = 0.0;     // the integrator's stable limit of omega0 dt at that zeta
+  double max_stable_dt = 0.0;
+  bool stable() const { return !applies || omega0_dt <= limit; }
+  std::string describe(const Scene& s) const; // one sentence naming the limit and the step needed
+};
+
+// The stiffest linear contact the scene can have (pairs: the lightest particle, m* = m/2; walls:
+// m* = m) against its integrator's limit.
+StepAssessment assess_time_step(const Scene& scene);
+
+// Largest distance a particle can move in one step, over its radius, for the speed it starts
+// with plus the speed it can gain falling to the floor: sqrt(v^2 + 2 g h) dt / r.
+double max_travel_per_step(const Scene& scene);
+constexpr double kMaxTravelPerStep = 0.2; // of the radius: beyond, contacts are resolved too coarsely
+
+} // namespace vdem

@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <chrono>
@@ -46,12 +47,13 @@ int write_ctest_script(const Registry& reg, const std::string& path, const std::
     fmt::print(stderr, "{}: cannot be created for writing\n", path);
     return kBadInput;
   }
-  const auto test = [&](const std::string& name, const std::string& args) {
-    out << fmt::format("add_test([=[{}]=] \"{}\" --data-root \"{}\" verify {})\n", name, exe, root,
-                       args);
-    out << fmt::format("set_tests_properties([=[{}]=] PROPERTIES LABELS verification)\n", name);
-  };
   for (const auto& c : reg.cases()) {
+    const auto test = [&](const std::string& name, const std::string& args) {
+      out << fmt::format("add_test([=[{}]=] \"{}\" --data-root \"{}\" verify {})\n", name, exe,
+                         root, args);
+      out << fmt::format("set_tests_properties([=[{}]=] PROPERTIES LABELS \"{}\")\n", name,
+                         fmt::join(c->labels(), ";"));
+    };
     const auto variants = c->variants();
     for (const std::string& v : variants) {
       const std::string prefix = v == variants.front() ? c->name() : c->name() + "." + v;

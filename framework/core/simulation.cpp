@@ -173,15 +173,18 @@ Particles make_particles(const Scene& scene) {
 CollisionTimes collision_times(const Scene& scene) {
   const double m = lightest_mass(make_particles(scene));
   const ContactModel& c = scene.contact;
-  CollisionTimes t{std::numeric_limits<double>::infinity(),
-                   std::numeric_limits<double>::infinity()};
+  const double inf = std::numeric_limits<double>::infinity();
+  CollisionTimes t{inf, inf, inf, inf};
   if (!std::isfinite(m) || c.law != NormalLaw::LinearSpringDashpot)
     return t; // Hertz: the duration depends on the impact speed
-  if (!scene.walls.empty())
+  if (!scene.walls.empty()) {
     t.particle_wall =
         collision_time(c.k_n_wall, damping_from_restitution(c.e_n_wall, m, c.k_n_wall), m);
+    t.particle_wall_natural = collision_time(c.k_n_wall, 0.0, m);
+  }
   const double m_pp = 0.5 * m;
   t.particle_particle = collision_time(c.k_n, damping_from_restitution(c.e_n, m_pp, c.k_n), m_pp);
+  t.particle_particle_natural = collision_time(c.k_n, 0.0, m_pp);
   return t;
 }
 
@@ -221,9 +224,12 @@ double resolve_time_step(const Scene& scene) {
   case TimeStepSpec::Kind::MfixRule:
     return t.particle_particle / 50.0;
   case TimeStepSpec::Kind::FractionOfCollisionTime: {
+    // The undamped half-period pi/omega0: the damped contact lasts longer (without bound as
+    // e_n -> 0) while the stable step shrinks, so a rule on the damped time stops protecting
+    // the run (references.md section 4).
     const double shortest = scene_has_pair_contacts(scene)
-                                ? std::min(t.particle_wall, t.particle_particle)
-                                : t.particle_wall;
+                                ? std::min(t.particle_wall_natural, t.particle_particle_natural)
+                                : t.particle_wall_natural;
     return ts.value * shortest;
   }
   }

@@ -39,10 +39,14 @@ using Simulation = typename variant_cat<
     EnginesOf<VelocityVerlet, HertzForces>, EnginesOf<AdamsBashforthMfix, HertzForces>>::type;
 
 struct CollisionTimes {
-  // Shortest collision time over the scene's particles (smallest mass), s; infinite if the
+  // Damped collision time of the scene's lightest particle, s (MFIX's TCOLL); infinite if the
   // scene cannot have that kind of contact.
   double particle_wall;
   double particle_particle; // with m* = m/2 of the lightest particle
+  // The undamped half-periods pi/omega0 of the same contacts, which fraction_of_collision_time
+  // uses (the damped ones grow without bound as e_n -> 0).
+  double particle_wall_natural;
+  double particle_particle_natural;
 };
 
 Particles make_particles(const Scene& scene);

@@ -74,6 +74,9 @@ public:
   virtual std::vector<std::string> variants() const { return {"default"}; }
   virtual std::vector<Point> points(const std::string& variant) const = 0;
   virtual PointResult run(const Point& point, const std::string& variant) const = 0;
+  // CTest labels of its tests: verification cases check analytic values; stability cases
+  // (label stability) check that a hard setting stays bounded or is detected.
+  virtual std::vector<std::string> labels() const { return {"verification"}; }
   // Whether sweep_checks has anything to say (a CTest test CASE.sweep runs it).
   virtual bool has_sweep_checks() const { return false; }
   // Checks across a whole sweep (for example a trend over a parameter); none by default.

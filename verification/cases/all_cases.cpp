@@ -4,6 +4,7 @@
 #include "harness/registry.hpp"
 #include "head_on_collision/head_on_collision.hpp"
 #include "sphere_plane_impact/sphere_plane_impact.hpp"
+#include "stability_elastic/stability_elastic.hpp"
 
 namespace vdem::verification {
 
@@ -13,6 +14,7 @@ Registry make_registry(const std::string& data_root) {
   r.add(make_dem03_case(data_root));
   r.add(make_head_on_collision_case(data_root));
   r.add(make_sphere_plane_impact_case(data_root));
+  r.add(make_stability_elastic_case(data_root));
   return r;
 }
 

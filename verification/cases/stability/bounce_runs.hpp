@@ -1,0 +1,82 @@
+#pragma once
+// What the stability cases share: DEM02's particle and box with a chosen contact, integrator and
+// step, run for a number of bounces, an instability caught and kept as a result.
+#include "core/simulation.hpp"
+#include "harness/case.hpp"
+#include "io/scene_yaml.hpp"
+#include "probes/apex_probe.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace vdem::verification {
+
+struct BounceRun {
+  std::vector<double> apex; // centre heights above the floor, m
+  bool unstable = false;    // the run stopped with an InstabilityError
+  std::string message;      // its message
+  RunStats stats;
+  Particles end;
+};
+
+// DEM02's scene (data/scenes/dem02.yaml) with this contact, integrator and step, no outputs.
+inline Scene bouncing_scene(const std::string& data_root, double k_n, double e_n,
+                            IntegratorKind integrator, TimeStepSpec step, double end_time) {
+  Scene s = load_scene((std::filesystem::path(data_root) / "data/scenes/dem02.yaml").string());
+  s.contact.k_n = s.contact.k_n_wall = k_n;
+  s.contact.e_n = s.contact.e_n_wall = e_n;
+  s.integrator = integrator;
+  s.time_step = step;
+  s.end_time = end_time;
+  s.outputs = {};
+  validate_scene(s);
+  return s;
+}
+
+// Runs until `bounces` apexes (flight rule) or the end time; an instability ends the run and is
+// recorded, not thrown. The observer also sees every state (for energy and rest checks).
+template <class Observer>
+BounceRun run_bounces(const Scene& s, std::size_t bounces, Observer&& observe) {
+  BounceRun r;
+  ApexProbe probe(0, Vec3::UnitZ(), ApexProbe::Rule::Flight, bounces);
+  Simulation sim = compose(s);
+  const auto start = std::chrono::steady_clock::now();
+  std::visit(
+      [&](auto& e) {
+        r.stats.dt = e.dt();
+        r.stats.integrator = e.integrator_name();
+        probe.observe(e.particles());
+        try {
+          e.run(s.end_time, [&](const auto& en) {
+            probe.observe(en.particles());
+            observe(en);
+            return !probe.done();
+          });
+        } catch (const InstabilityError& err) {
+          r.unstable = true;
+          r.message = err.what();
+        }
+        r.stats.steps = e.steps();
+        r.end = e.particles();
+      },
+      sim);
+  r.stats.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.apex = probe.apex_heights();
+  return r;
+}
+
+inline BounceRun run_bounces(const Scene& s, std::size_t bounces) {
+  return run_bounces(s, bounces, [](const auto&) {});
+}
+
+inline IntegratorKind integrator_option(const Point& p) {
+  const auto k = integrator_from_string(p.options.at("integrator"));
+  if (!k)
+    throw std::invalid_argument("unknown integrator '" + p.options.at("integrator") + "'");
+  return *k;
+}
+
+} // namespace vdem::verification

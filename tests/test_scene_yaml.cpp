@@ -54,10 +54,10 @@ TEST(SceneYaml, GoodSceneLoads) {
   EXPECT_DOUBLE_EQ(s.contact.k_n_wall, 5.0e5); // no "wall" block: the pair values
   EXPECT_EQ(s.integrator, IntegratorKind::VelocityVerlet);
   EXPECT_EQ(s.time_step.kind, TimeStepSpec::Kind::FractionOfCollisionTime);
-  // One particle: the step is a fraction of the particle-wall collision time (m* = m).
+  // One particle: the step is a fraction of the particle-wall contact's undamped half-period
+  // pi sqrt(m / k) (m* = m).
   const double m = 2600.0 * 4.0 / 3.0 * M_PI * 1e-3;
-  EXPECT_NEAR(resolve_time_step(s),
-              0.01 * collision_time(5e5, damping_from_restitution(0.9, m, 5e5), m), 1e-15);
+  EXPECT_NEAR(resolve_time_step(s), 0.01 * M_PI * std::sqrt(m / 5e5), 1e-15);
 }
 
 TEST(SceneYaml, MfixRuleUsesTheParticleParticleCollisionTime) {

@@ -10,7 +10,9 @@ add_library(vdem_verification
   cases/impact/impact_case.cpp
   cases/sphere_plane_impact/sphere_plane_impact.cpp
   cases/dem03_stacked_particles/dem03.cpp
-  cases/stability_elastic/stability_elastic.cpp)
+  cases/stability_elastic/stability_elastic.cpp
+  cases/stability_damped/stability_damped.cpp
+  cases/stability_stiff/stability_stiff.cpp)
 add_library(vdem::verification ALIAS vdem_verification)
 target_include_directories(vdem_verification PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                              PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cases)

@@ -38,8 +38,10 @@ double stored_energy(const Hertz& law, double delta, double r_eff, int a, int b)
 
 // Upper bound on the kinetic energy a healthy run can reach: the initial kinetic energy, the
 // energy stored in contacts that start compressed, and the potential energy released by falling
-// to the lowest floor, with a factor 10 of margin. Without a floor under gravity the bound is not
-// finite and the check is off.
+// to the lowest floor. Contacts only dissipate or store energy, so a physical run stays below
+// it; the 25 % margin lets MFIX's Adams-Bashforth, which gains about 7 % over 1000 elastic
+// bounces at MFIX's step (STAB_ELASTIC), run, while a growing instability is caught early.
+// Without a floor under gravity the bound is not finite and the check is off.
 template <class Law>
 EngineLimits make_limits(const Scene& scene, const Particles& p, const std::pair<Law, Law>& laws) {
   EngineLimits limits;
@@ -75,7 +77,7 @@ EngineLimits make_limits(const Scene& scene, const Particles& p, const std::pair
       energy += p.mass[i] * g * std::max(0.0, floor->signed_distance(p.position[i]));
   }
   if (energy > 0.0)
-    limits.max_kinetic_energy = 10.0 * energy;
+    limits.max_kinetic_energy = 1.25 * energy;
   return limits;
 }
 

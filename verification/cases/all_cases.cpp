@@ -4,7 +4,9 @@
 #include "harness/registry.hpp"
 #include "head_on_collision/head_on_collision.hpp"
 #include "sphere_plane_impact/sphere_plane_impact.hpp"
+#include "stability_damped/stability_damped.hpp"
 #include "stability_elastic/stability_elastic.hpp"
+#include "stability_stiff/stability_stiff.hpp"
 
 namespace vdem::verification {
 
@@ -15,6 +17,8 @@ Registry make_registry(const std::string& data_root) {
   r.add(make_head_on_collision_case(data_root));
   r.add(make_sphere_plane_impact_case(data_root));
   r.add(make_stability_elastic_case(data_root));
+  r.add(make_stability_damped_case(data_root));
+  r.add(make_stability_stiff_case(data_root));
   return r;
 }
 

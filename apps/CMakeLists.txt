@@ -1,5 +1,6 @@
 add_executable(vdem vdem.cpp)
 target_link_libraries(vdem PRIVATE vdem::verification CLI11::CLI11)
+target_include_directories(vdem PRIVATE ${PROJECT_SOURCE_DIR}/verification/cases)
 target_compile_definitions(vdem PRIVATE VDEM_DATA_ROOT="${VDEM_DATA_ROOT}")
 
 # The verification tests come from the registry itself: after each build, vdem writes one CTest

@@ -4,6 +4,7 @@
 #include "harness/runner.hpp"
 #include "io/scene_outputs.hpp"
 #include "io/scene_yaml.hpp"
+#include "stability/stability_map.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -63,7 +64,7 @@ int write_ctest_script(const Registry& reg, const std::string& path, const std::
     }
     if (c->has_sweep_checks())
       test(c->name() + ".sweep",
-         fmt::format("{} --variant {} --sweep-only", c->name(), variants.front()));
+           fmt::format("{} --variant {} --sweep-only", c->name(), variants.front()));
   }
   return 0;
 }
@@ -106,7 +107,8 @@ BenchRow time_segment(const Scene& s, long steps) {
         row.search = std::decay_t<decltype(e.forces().search())>::name;
         const auto start = std::chrono::steady_clock::now();
         e.run(static_cast<double>(steps) * e.dt() * (1.0 + 1e-12));
-        row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        row.seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         row.end = e.particles();
       },
       sim);
@@ -115,8 +117,9 @@ BenchRow time_segment(const Scene& s, long steps) {
 
 // Settles a scene for `settle` steps, then times `steps` more from that state for each search
 // and thread count. Prints one line per configuration; JSON lines with --json.
-int bench_scene(const std::string& file, long settle, long steps, const std::vector<std::string>& searches,
-                const std::vector<int>& threads, long all_pairs_steps, bool json) {
+int bench_scene(const std::string& file, long settle, long steps,
+                const std::vector<std::string>& searches, const std::vector<int>& threads,
+                long all_pairs_steps, bool json) {
   Scene scene = load_scene(file);
   Particles state = make_particles(scene);
   if (settle > 0) {
@@ -149,7 +152,8 @@ int bench_scene(const std::string& file, long settle, long steps, const std::vec
         one_thread = r.end;
       if (name == "verlet_list" && one_thread && t != 1)
         for (std::size_t i = 0; i < r.end.size(); ++i)
-          diff = std::max(diff, (r.end.position[i] - one_thread->position[i]).cwiseAbs().maxCoeff());
+          diff =
+              std::max(diff, (r.end.position[i] - one_thread->position[i]).cwiseAbs().maxCoeff());
       const double per_step = r.seconds / static_cast<double>(k);
       if (json)
         fmt::print("{{\"search\": \"{}\", \"threads\": {}, \"steps\": {}, \"seconds\": {:.6g}, "
@@ -157,10 +161,11 @@ int bench_scene(const std::string& file, long settle, long steps, const std::vec
                    "\"max_position_difference_vs_1_thread\": {:.3g}, \"particles\": {}}}\n",
                    r.search, r.threads, k, r.seconds, per_step, n / per_step, diff, state.size());
       else
-        fmt::print("{:<12} {} thread(s): {:>7} steps {:8.3f} s  {:.4g} s/step  {:.4g} particle-steps/s"
-                   "{}\n",
-                   r.search, r.threads, k, r.seconds, per_step, n / per_step,
-                   diff > 0 ? fmt::format("  (max |dx| vs 1 thread {:.2g} m)", diff) : "");
+        fmt::print(
+            "{:<12} {} thread(s): {:>7} steps {:8.3f} s  {:.4g} s/step  {:.4g} particle-steps/s"
+            "{}\n",
+            r.search, r.threads, k, r.seconds, per_step, n / per_step,
+            diff > 0 ? fmt::format("  (max |dx| vs 1 thread {:.2g} m)", diff) : "");
     }
   }
   // Threads change only the order of a few sums: over a few steps the runs agree to round-off
@@ -176,11 +181,12 @@ int bench_scene(const std::string& file, long settle, long steps, const std::vec
     for (std::size_t i = 0; i < a.end.size(); ++i)
       diff = std::max(diff, (a.end.position[i] - b.end.position[i]).cwiseAbs().maxCoeff());
     if (json)
-      fmt::print("{{\"round_off_check_steps\": 20, \"threads\": {}, \"max_position_difference\": {:.3g}}}\n",
+      fmt::print("{{\"round_off_check_steps\": 20, \"threads\": {}, \"max_position_difference\": "
+                 "{:.3g}}}\n",
                  s.threads, diff);
     else
-      fmt::print("after 20 steps, {} threads vs 1: largest position difference {:.3g} m\n", s.threads,
-                 diff);
+      fmt::print("after 20 steps, {} threads vs 1: largest position difference {:.3g} m\n",
+                 s.threads, diff);
   }
   return 0;
 }
@@ -262,7 +268,8 @@ int main(int argc, char** argv) {
   run->add_option("scene", scene_file, "scene YAML file")->required();
   run->add_option("--output-dir", output_dir, "folder for the scene's outputs");
 
-  auto* bench = app.add_subcommand("bench", "time a scene for each neighbour search and thread count");
+  auto* bench =
+      app.add_subcommand("bench", "time a scene for each neighbour search and thread count");
   std::string bench_file;
   long settle = 0, bench_steps = 1000, all_pairs_steps = 50;
   std::vector<std::string> searches{"verlet_list", "cell_list", "all_pairs"};
@@ -271,10 +278,16 @@ int main(int argc, char** argv) {
   bench->add_option("scene", bench_file, "scene YAML file")->required();
   bench->add_option("--settle", settle, "untimed steps first (from the scene's state)");
   bench->add_option("--steps", bench_steps, "timed steps per configuration");
-  bench->add_option("--all-pairs-steps", all_pairs_steps, "timed steps for all_pairs (it is O(N^2))");
+  bench->add_option("--all-pairs-steps", all_pairs_steps,
+                    "timed steps for all_pairs (it is O(N^2))");
   bench->add_option("--search", searches, "searches to time")->delimiter(',');
   bench->add_option("--threads", thread_counts, "thread counts to time")->delimiter(',');
   bench->add_flag("--json", json, "one JSON object per line");
+
+  auto* map = app.add_subcommand("stability-map",
+                                 "run the stability map of every integrator and write it as CSV");
+  std::string map_csv = "out/stability/stability_map.csv";
+  map->add_option("--csv", map_csv, "CSV file")->capture_default_str();
 
   auto* ctest = app.add_subcommand("ctest-script", "write the CTest file of verification tests");
   ctest->group(""); // used by the build, not by people
@@ -288,6 +301,14 @@ int main(int argc, char** argv) {
     if (*run)
       return run_scene(scene_file,
                        output_dir.empty() ? std::nullopt : std::optional<std::string>(output_dir));
+    if (*map) {
+      std::filesystem::create_directories(std::filesystem::path(map_csv).parent_path());
+      const int disagree = write_stability_map(data_root, map_csv);
+      fmt::print("stability map written to {}; runs disagreeing with the limit curve (beyond 5 % "
+                 "of it): {}\n",
+                 map_csv, disagree);
+      return disagree == 0 ? 0 : kFail;
+    }
     if (*bench)
       return bench_scene(bench_file, settle, bench_steps, searches, thread_counts, all_pairs_steps,
                          json);

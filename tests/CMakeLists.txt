@@ -72,3 +72,9 @@ add_test(NAME paraview.pvbatch_round_trip
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/paraview)
 set_tests_properties(paraview.pvbatch_round_trip PROPERTIES LABELS paraview SKIP_RETURN_CODE 77
                      TIMEOUT 300)
+
+# The stability map: every integrator's runs over (omega0 dt, e_n) against its limit curve
+# (doc/stability.md); vdem exits non-zero when a run disagrees away from the curve.
+add_test(NAME stability.map_matches_limit_curve
+  COMMAND vdem stability-map --csv ${CMAKE_CURRENT_BINARY_DIR}/stability_map.csv)
+set_tests_properties(stability.map_matches_limit_curve PROPERTIES LABELS stability)

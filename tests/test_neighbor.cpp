@@ -146,19 +146,21 @@ TEST(NeighborSearch, SameTrajectoryAfterManySteps) {
   for (NeighborMethod m :
        {NeighborMethod::AllPairs, NeighborMethod::CellList, NeighborMethod::VerletList}) {
     Simulation sim = compose(gas_scene(m, true));
-    std::visit([&](auto& e) {
-      e.run(3000 * e.dt() * (1.0 + 1e-12), [&](const auto& en) {
-        for (int c : en.particles().contacts)
-          contacts_seen += c;
-        return true;
-      });
-      end.push_back(e.particles());
-      if constexpr (requires { e.forces().search().builds(); })
-        if (m == NeighborMethod::VerletList) {
-          EXPECT_LT(e.forces().search().builds(), 3000); // the skin saves rebuilds
-          EXPECT_GT(e.forces().search().builds(), 1);    // and the particles did move
-        }
-    }, sim);
+    std::visit(
+        [&](auto& e) {
+          e.run(3000 * e.dt() * (1.0 + 1e-12), [&](const auto& en) {
+            for (int c : en.particles().contacts)
+              contacts_seen += c;
+            return true;
+          });
+          end.push_back(e.particles());
+          if constexpr (requires { e.forces().search().builds(); })
+            if (m == NeighborMethod::VerletList) {
+              EXPECT_LT(e.forces().search().builds(), 3000); // the skin saves rebuilds
+              EXPECT_GT(e.forces().search().builds(), 1);    // and the particles did move
+            }
+        },
+        sim);
   }
   for (std::size_t k = 1; k < end.size(); ++k)
     for (std::size_t i = 0; i < end[0].size(); ++i) {

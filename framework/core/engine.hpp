@@ -61,12 +61,24 @@ public:
     run(t_end, [](const Engine&) { return true; });
   }
 
-  double time() const { return t0_ + static_cast<double>(steps_) * dt_; }
-  long steps() const { return steps_; }
-  double dt() const { return dt_; }
-  const Particles& particles() const { return p_; }
-  const Forces& forces() const { return forces_; }
-  static const char* integrator_name() { return Integrator::name; }
+  double time() const {
+    return t0_ + static_cast<double>(steps_) * dt_;
+  }
+  long steps() const {
+    return steps_;
+  }
+  double dt() const {
+    return dt_;
+  }
+  const Particles& particles() const {
+    return p_;
+  }
+  const Forces& forces() const {
+    return forces_;
+  }
+  static const char* integrator_name() {
+    return Integrator::name;
+  }
 
   double kinetic_energy() const {
     double e = 0.0;
@@ -121,9 +133,9 @@ private:
   }
   // with_advice: the failure is the integrator's instability, so say what the limit is.
   [[noreturn]] void fail(const std::string& what, bool with_advice = false) const {
-    throw InstabilityError(fmt::format("unstable run at t = {:.9g} s (step {}, dt = {:.6g} s): {}{}",
-                                       time(), steps_, dt_, what,
-                                       with_advice && !limits_.advice.empty() ? "; " + limits_.advice : ""));
+    throw InstabilityError(fmt::format(
+        "unstable run at t = {:.9g} s (step {}, dt = {:.6g} s): {}{}", time(), steps_, dt_, what,
+        with_advice && !limits_.advice.empty() ? "; " + limits_.advice : ""));
   }
 
   Particles p_;

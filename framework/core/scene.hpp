@@ -15,9 +15,9 @@ namespace vdem {
 
 struct Material {
   std::string name;
-  double density = 0.0;         // kg/m^3
-  double youngs_modulus = 0.0;  // Pa; needed by Hertz
-  double poisson_ratio = 0.0;   // needed by Hertz
+  double density = 0.0;        // kg/m^3
+  double youngs_modulus = 0.0; // Pa; needed by Hertz
+  double poisson_ratio = 0.0;  // needed by Hertz
 };
 
 enum class NormalLaw { LinearSpringDashpot, Hertz };
@@ -38,7 +38,7 @@ struct ContactModel {
 
 struct NeighborSearchSpec {
   NeighborMethod method = NeighborMethod::VerletList; // None is forced for a single particle
-  double skin = -1.0; // m; < 0: 0.1 of the largest diameter
+  double skin = -1.0;                                 // m; < 0: 0.1 of the largest diameter
 };
 
 struct ParticleSpec {

@@ -98,15 +98,15 @@ std::pair<Hertz, Hertz> hertz_laws(const Scene& scene) {
     for (const Material& b : mats)
       pair.estar.push_back(
           effective_modulus(a.youngs_modulus, a.poisson_ratio, b.youngs_modulus, b.poisson_ratio));
-    wall.estar.push_back(effective_modulus(a.youngs_modulus, a.poisson_ratio,
-                                           c.wall_youngs_modulus, c.wall_poisson_ratio));
+    wall.estar.push_back(effective_modulus(a.youngs_modulus, a.poisson_ratio, c.wall_youngs_modulus,
+                                           c.wall_poisson_ratio));
   }
   return {pair, wall};
 }
 
 template <class Integrator, class Law, class Search>
-Simulation build(const Scene& scene, Particles particles, double dt, const std::pair<Law, Law>& laws,
-                 Search search) {
+Simulation build(const Scene& scene, Particles particles, double dt,
+                 const std::pair<Law, Law>& laws, Search search) {
   EngineLimits limits = make_limits(scene, particles, laws);
   if (const StepAssessment a = assess_time_step(scene); a.applies)
     limits.advice = a.describe(scene);
@@ -134,8 +134,7 @@ Simulation build(const Scene& scene, Particles particles, double dt,
                            VerletListSearch(resolve_skin(scene)));
 }
 
-template <class Integrator>
-Simulation build(const Scene& scene, Particles particles, double dt) {
+template <class Integrator> Simulation build(const Scene& scene, Particles particles, double dt) {
   if (scene.contact.law == NormalLaw::Hertz)
     return build<Integrator>(scene, std::move(particles), dt, hertz_laws(scene));
   return build<Integrator>(scene, std::move(particles), dt, lsd_laws(scene));

@@ -20,15 +20,12 @@ template <class Search> using HertzForces = ContactForces<Hertz, Search>;
 
 // Every composition a scene can ask for: integrator x normal law x neighbour search.
 template <class Integrator, template <class> class Forces>
-using EnginesOf = std::variant<Engine<Integrator, Forces<NoPairSearch>>,
-                               Engine<Integrator, Forces<AllPairsSearch>>,
-                               Engine<Integrator, Forces<CellListSearch>>,
-                               Engine<Integrator, Forces<VerletListSearch>>>;
+using EnginesOf = std::variant<
+    Engine<Integrator, Forces<NoPairSearch>>, Engine<Integrator, Forces<AllPairsSearch>>,
+    Engine<Integrator, Forces<CellListSearch>>, Engine<Integrator, Forces<VerletListSearch>>>;
 
 template <class... Vs> struct variant_cat;
-template <class... A> struct variant_cat<std::variant<A...>> {
-  using type = std::variant<A...>;
-};
+template <class... A> struct variant_cat<std::variant<A...>> { using type = std::variant<A...>; };
 template <class... A, class... B, class... Rest>
 struct variant_cat<std::variant<A...>, std::variant<B...>, Rest...>
     : variant_cat<std::variant<A..., B...>, Rest...> {};

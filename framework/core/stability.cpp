@@ -128,7 +128,8 @@ double max_travel_per_step(const Scene& s) {
         floor = &w;
   double worst = 0.0;
   for (const ParticleSpec& ps : s.particles) {
-    const double fall = floor ? std::max(0.0, floor->signed_distance(ps.position) - ps.radius) : 0.0;
+    const double fall =
+        floor ? std::max(0.0, floor->signed_distance(ps.position) - ps.radius) : 0.0;
     worst = std::max(worst, std::sqrt(ps.velocity.squaredNorm() + 2.0 * g * fall) * dt / ps.radius);
   }
   return worst;

@@ -37,6 +37,7 @@ StepAssessment assess_time_step(const Scene& scene);
 // Largest distance a particle can move in one step, over its radius, for the speed it starts
 // with plus the speed it can gain falling to the floor: sqrt(v^2 + 2 g h) dt / r.
 double max_travel_per_step(const Scene& scene);
-constexpr double kMaxTravelPerStep = 0.2; // of the radius: beyond, contacts are resolved too coarsely
+constexpr double kMaxTravelPerStep =
+    0.2; // of the radius: beyond, contacts are resolved too coarsely
 
 } // namespace vdem

@@ -43,9 +43,8 @@ public:
         for (const PlaneWall& w : walls_)
           wall_contact(p, i, w);
     }
-    for_each_index(n, [&](std::size_t i) {
-      p.acceleration[i] = p.force[i] * p.inv_mass[i] + gravity_;
-    });
+    for_each_index(
+        n, [&](std::size_t i) { p.acceleration[i] = p.force[i] * p.inv_mass[i] + gravity_; });
   }
 
   // Largest wall overlap / radius at the last evaluation; >= 1 means a centre crossed a wall.

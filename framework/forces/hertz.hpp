@@ -2,7 +2,8 @@
 // Hertz normal contact with the dashpot set from a restitution coefficient, as in LIGGGHTS,
 // Chrono and LAMMPS `coeff_restitution` (references.md section 5):
 //   S_n = 2 E* sqrt(R* delta), k_n = (4/3) E* sqrt(R* delta) = (2/3) S_n,
-//   F_n = k_n delta + 2 sqrt(5/6) |beta| sqrt(S_n m*) d(delta)/dt,  beta = ln e / sqrt(ln^2 e + pi^2).
+//   F_n = k_n delta + 2 sqrt(5/6) |beta| sqrt(S_n m*) d(delta)/dt,  beta = ln e / sqrt(ln^2 e +
+//   pi^2).
 // E* depends on the two materials, so the law holds a table of it by material pair.
 #include "forces/linear_spring_dashpot.hpp"
 
@@ -29,7 +30,8 @@ struct Hertz {
   }
 
   double force(double delta, double rate, double m_eff, double r_eff, int a, int b) const {
-    const double sn = 2.0 * estar[static_cast<std::size_t>(a * stride + b)] * std::sqrt(r_eff * delta);
+    const double sn =
+        2.0 * estar[static_cast<std::size_t>(a * stride + b)] * std::sqrt(r_eff * delta);
     const double f = (2.0 / 3.0) * sn * delta + damping_factor * std::sqrt(sn * m_eff) * rate;
     return end == EndOfContact::Clamp ? std::max(f, 0.0) : f;
   }

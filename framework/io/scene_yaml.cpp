@@ -10,8 +10,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <set>
+#include <sstream>
 
 namespace vdem {
 
@@ -60,8 +60,10 @@ void read_contact(const YamlReader& r, const YAML::Node& n, Scene& s) {
   const bool hertz = c.law == NormalLaw::Hertz;
   if (hertz) {
     if (n["k_n"])
-      r.fail("contact.k_n", "Hertz takes its stiffness from the materials' youngs_modulus and "
-                            "poisson_ratio, not k_n", n["k_n"]);
+      r.fail("contact.k_n",
+             "Hertz takes its stiffness from the materials' youngs_modulus and "
+             "poisson_ratio, not k_n",
+             n["k_n"]);
     for (std::size_t i = 0; i < s.materials.size(); ++i)
       if (s.materials[i].youngs_modulus <= 0.0)
         r.fail(fmt::format("materials[{}].youngs_modulus", i), "missing: law hertz needs it", n);

@@ -13,7 +13,9 @@ namespace vdem {
 class ContactProbe {
 public:
   // The contact of particles i and j.
-  static ContactProbe pair(std::size_t i, std::size_t j) { return ContactProbe(i, j, std::nullopt); }
+  static ContactProbe pair(std::size_t i, std::size_t j) {
+    return ContactProbe(i, j, std::nullopt);
+  }
   // The contact of particle i and a wall.
   static ContactProbe wall(std::size_t i, const PlaneWall& w) { return ContactProbe(i, 0, w); }
 

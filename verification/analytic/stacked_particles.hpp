@@ -9,13 +9,13 @@
 namespace vdem::analytic {
 
 struct StackedParticles {
-  double radius;         // both, m
-  double mass1, mass2;   // bottom, top, kg
-  double ceiling;        // height of the upper wall (the floor is at 0), m
-  double k_n;            // N/m, all three contacts
-  double e_n;            // all three contacts; dashpots from it with each contact's m*
-  double g;              // m/s^2, downwards
-  double z1, z2;         // initial centre heights, at rest
+  double radius;       // both, m
+  double mass1, mass2; // bottom, top, kg
+  double ceiling;      // height of the upper wall (the floor is at 0), m
+  double k_n;          // N/m, all three contacts
+  double e_n;          // all three contacts; dashpots from it with each contact's m*
+  double g;            // m/s^2, downwards
+  double z1, z2;       // initial centre heights, at rest
 };
 
 // Centre heights (z1, z2) at each of the given times (ascending), by RK4 with `steps_per_unit`

@@ -6,6 +6,9 @@
 #include "sphere_plane_impact/sphere_plane_impact.hpp"
 #include "stability_damped/stability_damped.hpp"
 #include "stability_elastic/stability_elastic.hpp"
+#include "stability_fast_impact/stability_fast_impact.hpp"
+#include "stability_rest/stability_rest.hpp"
+#include "stability_scale/stability_scale.hpp"
 #include "stability_stiff/stability_stiff.hpp"
 
 namespace vdem::verification {
@@ -19,6 +22,9 @@ Registry make_registry(const std::string& data_root) {
   r.add(make_stability_elastic_case(data_root));
   r.add(make_stability_damped_case(data_root));
   r.add(make_stability_stiff_case(data_root));
+  r.add(make_stability_fast_impact_case(data_root));
+  r.add(make_stability_rest_case(data_root));
+  r.add(make_stability_scale_case(data_root));
   return r;
 }
 

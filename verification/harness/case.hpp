@@ -10,7 +10,7 @@
 namespace vdem::verification {
 
 struct Point {
-  std::string label;                    // e.g. "kn5e5.en0.9": the CTest name suffix
+  std::string label;                          // e.g. "kn5e5.en0.9": the CTest name suffix
   std::map<std::string, double> values;       // the swept parameters
   std::map<std::string, std::string> options; // named choices (a law, a scheme)
 };

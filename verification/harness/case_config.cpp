@@ -20,8 +20,8 @@ CaseConfig read_case_config(const std::string& path,
   r.require_map(c.root, "");
   for (const auto& kv : c.root) {
     const auto key = kv.first.as<std::string>();
-    bool known = key == "name" || key == "requirement" || key == "source" ||
-                 key == "tolerances" || key == "points";
+    bool known = key == "name" || key == "requirement" || key == "source" || key == "tolerances" ||
+                 key == "points";
     for (const char* k : extra_keys)
       known = known || key == k;
     if (!known)

@@ -52,7 +52,9 @@ public:
   Dem03(std::string root, CaseConfig c) : root_(std::move(root)), c_(std::move(c)) {
     const YamlReader r(c_.file);
     const YAML::Node s = r.child(c_.root, "", "setup");
-    const auto get = [&](const char* k) { return positive(r, r.child(s, "setup", k), std::string("setup.") + k); };
+    const auto get = [&](const char* k) {
+      return positive(r, r.child(s, "setup", k), std::string("setup.") + k);
+    };
     d_ = get("diameter");
     rho1_ = get("density_bottom");
     rho2_ = get("density_top");
@@ -103,8 +105,10 @@ public:
     s.materials = {{"bottom", rho1_, 0, 0}, {"top", rho2_, 0, 0}};
     s.contact.k_n = s.contact.k_n_wall = k_;
     s.contact.e_n = s.contact.e_n_wall = e;
-    s.walls = {{Vec3::Zero(), Vec3::UnitZ(), "floor"}, {Vec3(0, 0, ceiling_), -Vec3::UnitZ(), "ceiling"}};
-    s.particles = {{Vec3(0, 0, z1_), Vec3::Zero(), 0.5 * d_, 0}, {Vec3(0, 0, z2_), Vec3::Zero(), 0.5 * d_, 1}};
+    s.walls = {{Vec3::Zero(), Vec3::UnitZ(), "floor"},
+               {Vec3(0, 0, ceiling_), -Vec3::UnitZ(), "ceiling"}};
+    s.particles = {{Vec3(0, 0, z1_), Vec3::Zero(), 0.5 * d_, 0},
+                   {Vec3(0, 0, z2_), Vec3::Zero(), 0.5 * d_, 1}};
     s.allow_initial_wall_overlap = true; // it starts compressed
     s.neighbor_search.method = NeighborMethod::AllPairs;
     s.threads = 1;
@@ -163,10 +167,11 @@ public:
     const auto rk4 = analytic::stacked_particles_rk4(
         {0.5 * d_, pp.mass[0], pp.mass[1], ceiling_, k_, e, g_, z1_, z2_}, times);
 
-    result.table.columns = mfix ? std::vector<std::string>{"time_s", "z1_vdem", "z1_mfix", "z2_vdem",
-                                                          "z2_mfix", "z1_rk4", "z2_rk4"}
-                                : std::vector<std::string>{"time_s", "z1_sim", "z1_rk4", "z2_sim",
-                                                          "z2_rk4", "error_over_d"};
+    result.table.columns =
+        mfix ? std::vector<std::string>{"time_s",  "z1_vdem", "z1_mfix", "z2_vdem",
+                                        "z2_mfix", "z1_rk4",  "z2_rk4"}
+             : std::vector<std::string>{"time_s", "z1_sim", "z1_rk4",
+                                        "z2_sim", "z2_rk4", "error_over_d"};
     double worst = 0.0;
     for (std::size_t k = 0; k < sim_z.size(); ++k) {
       const auto [a, b] = sim_z[k];
@@ -192,7 +197,9 @@ public:
   }
 
 private:
-  std::string path(const std::string& rel) const { return (std::filesystem::path(root_) / rel).string(); }
+  std::string path(const std::string& rel) const {
+    return (std::filesystem::path(root_) / rel).string();
+  }
   std::string root_;
   CaseConfig c_;
   double d_, rho1_, rho2_, ceiling_, k_, z1_, z2_, g_, end_, fraction_, sample_every_;
@@ -204,11 +211,10 @@ private:
 
 std::unique_ptr<Case> make_dem03_case(const std::string& data_root) {
   return std::make_unique<Dem03>(
-      data_root,
-      read_case_config((std::filesystem::path(data_root) /
-                        "verification/cases/dem03_stacked_particles/case.yaml")
-                           .string(),
-                       {"setup", "variants"}));
+      data_root, read_case_config((std::filesystem::path(data_root) /
+                                   "verification/cases/dem03_stacked_particles/case.yaml")
+                                      .string(),
+                                  {"setup", "variants"}));
 }
 
 } // namespace vdem::verification

@@ -9,7 +9,8 @@ namespace vdem::verification {
 
 std::unique_ptr<Case> make_head_on_collision_case(const std::string& data_root) {
   return make_impact_case(
-      (std::filesystem::path(data_root) / "verification/cases/head_on_collision/case.yaml").string(),
+      (std::filesystem::path(data_root) / "verification/cases/head_on_collision/case.yaml")
+          .string(),
       ImpactPartner::IdenticalSphere);
 }
 

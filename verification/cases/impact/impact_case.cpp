@@ -10,8 +10,8 @@
 
 #include <fmt/format.h>
 
-#include <chrono>
 #include <array>
+#include <chrono>
 #include <limits>
 #include <optional>
 #include <tuple>
@@ -20,7 +20,9 @@ namespace vdem::verification {
 
 namespace {
 
-double rel(double value, double reference) { return std::abs(value - reference) / reference; }
+double rel(double value, double reference) {
+  return std::abs(value - reference) / reference;
+}
 
 class Impact final : public Case {
 public:
@@ -39,19 +41,20 @@ public:
     integrator_ = *integrator_from_string(integ);
     steps_ = positive(r, r.child(c_.root, "", "steps_per_contact"), "steps_per_contact");
     if (const YAML::Node pub = c_.root["published"])
-      published_ = {{positive(r, r.child(pub, "published", "max_overlap"), "published.max_overlap"),
-                     positive(r, r.child(pub, "published", "max_force"), "published.max_force"),
-                     positive(r, r.child(pub, "published", "contact_time"),
-                              "published.contact_time")}};
+      published_ = {
+          {positive(r, r.child(pub, "published", "max_overlap"), "published.max_overlap"),
+           positive(r, r.child(pub, "published", "max_force"), "published.max_force"),
+           positive(r, r.child(pub, "published", "contact_time"), "published.contact_time")}};
   }
 
   std::string name() const override { return c_.name; }
   std::string requirement() const override { return c_.requirement; }
   std::string source() const override { return c_.source; }
   std::string tolerances() const override {
-    std::string t = fmt::format("|restitution error| <= {}; relative error <= {} for contact time, "
-                                "overlap and force",
-                                c_.tolerance("restitution_absolute"), c_.tolerance("relative_error"));
+    std::string t =
+        fmt::format("|restitution error| <= {}; relative error <= {} for contact time, "
+                    "overlap and force",
+                    c_.tolerance("restitution_absolute"), c_.tolerance("relative_error"));
     if (partner_ == ImpactPartner::IdenticalSphere)
       t += fmt::format("; momentum to {} of its scale", c_.tolerance("momentum_relative"));
     return t + " (README.md beside case.yaml)";
@@ -155,15 +158,15 @@ public:
            {std::tuple{"max overlap", hz.max_overlap, (*published_)[0]},
             std::tuple{"max force", hz.max_force, (*published_)[1]},
             std::tuple{"contact time", hz.contact_time, (*published_)[2]}})
-        result.checks.push_back(
-            {fmt::format("Hertz formula vs Chung and Ooi's printed {}", what), rel(ours, theirs), pr,
-             rel(ours, theirs) <= pr, "the formulas reproduce the published table"});
+        result.checks.push_back({fmt::format("Hertz formula vs Chung and Ooi's printed {}", what),
+                                 rel(ours, theirs), pr, rel(ours, theirs) <= pr,
+                                 "the formulas reproduce the published table"});
     }
     const double dp = (p1 - p0).norm() / momentum_scale;
     if (!plane) // a wall takes momentum; a pair must keep it
       result.checks.push_back({"momentum change / (2 m v)", dp, c_.tolerance("momentum_relative"),
-                             dp <= c_.tolerance("momentum_relative"),
-                             "one force per pair, applied to both (Newton's third law)"});
+                               dp <= c_.tolerance("momentum_relative"),
+                               "one force per pair, applied to both (Newton's third law)"});
     return result;
   }
 
@@ -179,8 +182,8 @@ private:
 
 std::unique_ptr<Case> make_impact_case(const std::string& case_yaml, ImpactPartner partner) {
   return std::make_unique<Impact>(
-      read_case_config(case_yaml, {"sphere", "lsd_stiffness", "integrator", "steps_per_contact",
-                                   "published"}),
+      read_case_config(case_yaml,
+                       {"sphere", "lsd_stiffness", "integrator", "steps_per_contact", "published"}),
       partner);
 }
 

@@ -9,7 +9,8 @@ namespace vdem::verification {
 
 std::unique_ptr<Case> make_sphere_plane_impact_case(const std::string& data_root) {
   return make_impact_case(
-      (std::filesystem::path(data_root) / "verification/cases/sphere_plane_impact/case.yaml").string(),
+      (std::filesystem::path(data_root) / "verification/cases/sphere_plane_impact/case.yaml")
+          .string(),
       ImpactPartner::RigidPlane);
 }
 

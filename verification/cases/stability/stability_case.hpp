@@ -11,7 +11,8 @@ namespace vdem::verification {
 
 class StabilityCase : public Case {
 public:
-  StabilityCase(std::string root, const std::string& folder, std::initializer_list<const char*> extra)
+  StabilityCase(std::string root, const std::string& folder,
+                std::initializer_list<const char*> extra)
       : root_(std::move(root)),
         c_(read_case_config(
             (std::filesystem::path(root_) / "verification/cases" / folder / "case.yaml").string(),

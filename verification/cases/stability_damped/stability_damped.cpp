@@ -41,24 +41,26 @@ public:
     const StepAssessment a = assess_time_step(s);
     const double static_overlap = m * g / k;
     const double overlap = rad - run.end.position[0].z(), speed = run.end.velocity[0].norm();
-    result.table.columns = {"damped_tc_over_natural", "omega0_dt", "stable_limit", "final_overlap_m",
-                            "static_overlap_m", "final_speed", "max_energy_rise_over_E0"};
+    result.table.columns = {"damped_tc_over_natural", "omega0_dt",        "stable_limit",
+                            "final_overlap_m",        "static_overlap_m", "final_speed",
+                            "max_energy_rise_over_E0"};
     const CollisionTimes t = collision_times(s);
     result.table.rows.push_back({t.particle_wall / t.particle_wall_natural, a.omega0_dt, a.limit,
                                  overlap, static_overlap, speed, worst_rise / e0});
-    result.checks.push_back({"run finished without NaN or instability", run.unstable ? 1.0 : 0.0, 0.0,
-                             !run.unstable, run.unstable ? run.message : "ran to the end time"});
-    result.checks.push_back({"step rule: omega0 dt over the stable limit", a.omega0_dt / a.limit, 1.0,
-                             std::isfinite(a.omega0_dt) && a.omega0_dt < a.limit,
+    result.checks.push_back({"run finished without NaN or instability", run.unstable ? 1.0 : 0.0,
+                             0.0, !run.unstable,
+                             run.unstable ? run.message : "ran to the end time"});
+    result.checks.push_back({"step rule: omega0 dt over the stable limit", a.omega0_dt / a.limit,
+                             1.0, std::isfinite(a.omega0_dt) && a.omega0_dt < a.limit,
                              fmt::format("the damped contact lasts {:.3g} times the undamped one",
                                          t.particle_wall / t.particle_wall_natural)});
     const double tol_e = c_.tolerance("energy_rise_relative");
     result.checks.push_back({"max rise of the mechanical energy above its release value / E0",
                              worst_rise / e0, tol_e, worst_rise / e0 <= tol_e, "no energy gain"});
     const double rel = std::abs(overlap - static_overlap) / static_overlap;
-    result.checks.push_back({"|final overlap - m g / k_n| / (m g / k_n)", rel,
-                             c_.tolerance("rest_overlap_relative"),
-                             rel <= c_.tolerance("rest_overlap_relative"), "at rest on the spring"});
+    result.checks.push_back(
+        {"|final overlap - m g / k_n| / (m g / k_n)", rel, c_.tolerance("rest_overlap_relative"),
+         rel <= c_.tolerance("rest_overlap_relative"), "at rest on the spring"});
     result.checks.push_back({"final speed (m/s)", speed, c_.tolerance("rest_speed"),
                              speed <= c_.tolerance("rest_speed"), "at rest"});
     return result;

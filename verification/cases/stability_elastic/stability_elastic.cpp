@@ -23,7 +23,8 @@ public:
   std::string tolerances() const override {
     return fmt::format("symplectic: max |h_k - h0| / h0 <= {}; Adams-Bashforth: measured growth "
                        "within a factor {} of the predicted (README.md beside case.yaml)",
-                       c_.tolerance("symplectic_apex_relative"), c_.tolerance("growth_ratio_factor"));
+                       c_.tolerance("symplectic_apex_relative"),
+                       c_.tolerance("growth_ratio_factor"));
   }
   std::vector<std::string> labels() const override { return {"stability", "verification"}; }
   std::vector<Point> points(const std::string&) const override { return c_.points; }
@@ -64,7 +65,8 @@ public:
       result.checks.push_back({"max |h_k - h0| / h0 over the bounces", worst, tol, worst <= tol,
                                "symplectic: bounded"});
       const double drift = std::abs(measured) * n, dtol = c_.tolerance("symplectic_drift");
-      result.checks.push_back({"|fitted drift of h - r over all bounces|", drift, dtol, drift <= dtol,
+      result.checks.push_back({"|fitted drift of h - r over all bounces|", drift, dtol,
+                               drift <= dtol,
                                "no systematic gain or loss (Adams-Bashforth: +7 % here)"});
       return result;
     }
@@ -75,11 +77,12 @@ public:
     const double predicted = 2.0 * std::log(growth_per_contact(integ, w_dt, 0.0));
     const double ratio = measured / predicted, f = c_.tolerance("growth_ratio_factor");
     result.table.rows.push_back({-1.0, measured, predicted}); // summary row: bounce = -1
-    result.checks.push_back({fmt::format("measured growth of h - r per bounce {:.4g} % over the "
-                                         "(omega0 dt = {:.4g}) prediction {:.4g} %",
-                                         100 * measured, w_dt, 100 * predicted),
-                             ratio, f, measured > 0.0 && ratio >= 1.0 / f && ratio <= f,
-                             "Adams-Bashforth gains energy (MFIX: +0.0055 % per bounce at k_n = 5e4)"});
+    result.checks.push_back(
+        {fmt::format("measured growth of h - r per bounce {:.4g} % over the "
+                     "(omega0 dt = {:.4g}) prediction {:.4g} %",
+                     100 * measured, w_dt, 100 * predicted),
+         ratio, f, measured > 0.0 && ratio >= 1.0 / f && ratio <= f,
+         "Adams-Bashforth gains energy (MFIX: +0.0055 % per bounce at k_n = 5e4)"});
     return result;
   }
 

@@ -40,8 +40,8 @@ public:
     const bool expect_stable = a.stable();
     PointResult result;
     result.point = point;
-    result.table.columns = {"omega0_dt", "stable_limit", "expected_stable", "refused", "detected",
-                            "max_apex_over_h0"};
+    result.table.columns = {"omega0_dt", "stable_limit", "expected_stable",
+                            "refused",   "detected",     "max_apex_over_h0"};
     // 1. The check before the run.
     bool refused = false;
     std::string refusal;
@@ -61,13 +61,14 @@ public:
     result.table.rows.push_back({a.omega0_dt, a.limit, double(expect_stable), double(refused),
                                  double(run.unstable), max_apex});
     if (expect_stable) {
-      result.checks.push_back({"refused before the run (should not be)", double(refused), 0.0, !refused,
-                               refusal.empty() ? "below the limit" : refusal});
+      result.checks.push_back({"refused before the run (should not be)", double(refused), 0.0,
+                               !refused, refusal.empty() ? "below the limit" : refusal});
       result.checks.push_back({"instability reported (should not be)", double(run.unstable), 0.0,
                                !run.unstable, run.unstable ? run.message : "ran"});
       if (near_limit) { // bounded: back at rest on the spring, no flight ever
-        const double z = run.end.position[0].z(), z_static = s.particles[0].radius -
-                                                       make_particles(s).mass[0] * s.gravity.norm() / k;
+        const double z = run.end.position[0].z(),
+                     z_static =
+                         s.particles[0].radius - make_particles(s).mass[0] * s.gravity.norm() / k;
         const double off = std::abs(z - z_static) / (s.particles[0].radius - z_static);
         result.checks.push_back({"|z_end - z_static| / static overlap", off, 0.5, off <= 0.5,
                                  "the oscillation decayed (it started at 0.5)"});
@@ -83,8 +84,9 @@ public:
       result.checks.push_back({"refused before the run, naming the limit and the step needed",
                                double(names_limit), 1.0, refused && names_limit,
                                refused ? refusal : "not refused"});
-      result.checks.push_back({"run anyway: instability detected and reported", double(run.unstable),
-                               1.0, run.unstable, run.unstable ? run.message : "went unnoticed"});
+      result.checks.push_back({"run anyway: instability detected and reported",
+                               double(run.unstable), 1.0, run.unstable,
+                               run.unstable ? run.message : "went unnoticed"});
     }
     return result;
   }

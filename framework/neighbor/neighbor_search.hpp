@@ -48,42 +48,39 @@ struct NoPairSearch {
   static constexpr const char* name = "none";
 };
 
-class AllPairsSearch {
+// A search that builds its list afresh at every step, with no skin: `Build` says how.
+template <class Build> class EveryStepSearch {
 public:
   static constexpr bool has_pairs = true;
+  static constexpr const char* name = Build::name;
+  bool update(const Particles& p) {
+    build_(p, list_);
+    ++builds_;
+    return true;
+  }
+  const HalfList& pairs() const { return list_; }
+  double skin() const { return 0.0; }
+  long builds() const { return builds_; }
+
+private:
+  Build build_;
+  HalfList list_;
+  long builds_ = 0;
+};
+
+struct AllPairsBuild {
   static constexpr const char* name = "all_pairs";
-  bool update(const Particles& p) {
-    build_half_list_all_pairs(p, 0.0, list_);
-    ++builds_;
-    return true;
-  }
-  const HalfList& pairs() const { return list_; }
-  double skin() const { return 0.0; }
-  long builds() const { return builds_; }
-
-private:
-  HalfList list_;
-  long builds_ = 0;
+  void operator()(const Particles& p, HalfList& list) { build_half_list_all_pairs(p, 0.0, list); }
 };
 
-class CellListSearch {
-public:
-  static constexpr bool has_pairs = true;
+struct CellListBuild {
   static constexpr const char* name = "cell_list";
-  bool update(const Particles& p) {
-    build_half_list(p, 0.0, grid_, list_);
-    ++builds_;
-    return true;
-  }
-  const HalfList& pairs() const { return list_; }
-  double skin() const { return 0.0; }
-  long builds() const { return builds_; }
-
-private:
-  CellGrid grid_;
-  HalfList list_;
-  long builds_ = 0;
+  CellGrid grid;
+  void operator()(const Particles& p, HalfList& list) { build_half_list(p, 0.0, grid, list); }
 };
+
+using AllPairsSearch = EveryStepSearch<AllPairsBuild>;
+using CellListSearch = EveryStepSearch<CellListBuild>;
 
 class VerletListSearch {
 public:

@@ -72,6 +72,16 @@ inline BounceRun run_bounces(const Scene& s, std::size_t bounces) {
   return run_bounces(s, bounces, [](const auto&) {});
 }
 
+// The message with which the check before a run refuses the scene; empty if it accepts it.
+inline std::string refusal_of(const Scene& s) {
+  try {
+    (void)compose(s);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return {};
+}
+
 inline IntegratorKind integrator_option(const Point& p) {
   const auto k = integrator_from_string(p.options.at("integrator"));
   if (!k)

@@ -2,8 +2,8 @@
 #include "stability_elastic.hpp"
 
 #include "core/stability.hpp"
-#include "harness/case_config.hpp"
 #include "stability/bounce_runs.hpp"
+#include "stability/stability_case.hpp"
 
 #include <fmt/format.h>
 
@@ -11,23 +11,13 @@ namespace vdem::verification {
 
 namespace {
 
-class StabElastic final : public Case {
+class StabElastic final : public StabilityCase {
 public:
-  StabElastic(std::string root, CaseConfig c) : root_(std::move(root)), c_(std::move(c)) {
+  explicit StabElastic(std::string root)
+      : StabilityCase(std::move(root), "stability_elastic", {"bounces", "step"}) {
     const YamlReader r(c_.file);
     bounces_ = static_cast<int>(r.integer(r.child(c_.root, "", "bounces"), "bounces"));
   }
-  std::string name() const override { return c_.name; }
-  std::string requirement() const override { return c_.requirement; }
-  std::string source() const override { return c_.source; }
-  std::string tolerances() const override {
-    return fmt::format("symplectic: max |h_k - h0| / h0 <= {}; Adams-Bashforth: measured growth "
-                       "within a factor {} of the predicted (README.md beside case.yaml)",
-                       c_.tolerance("symplectic_apex_relative"),
-                       c_.tolerance("growth_ratio_factor"));
-  }
-  std::vector<std::string> labels() const override { return {"stability", "verification"}; }
-  std::vector<Point> points(const std::string&) const override { return c_.points; }
 
   PointResult run(const Point& point, const std::string&) const override {
     const IntegratorKind integ = integrator_option(point);
@@ -87,19 +77,13 @@ public:
   }
 
 private:
-  std::string root_;
-  CaseConfig c_;
   int bounces_ = 0;
 };
 
 } // namespace
 
 std::unique_ptr<Case> make_stability_elastic_case(const std::string& data_root) {
-  return std::make_unique<StabElastic>(
-      data_root, read_case_config((std::filesystem::path(data_root) /
-                                   "verification/cases/stability_elastic/case.yaml")
-                                      .string(),
-                                  {"bounces", "step"}));
+  return std::make_unique<StabElastic>(data_root);
 }
 
 } // namespace vdem::verification

@@ -32,14 +32,8 @@ public:
 
     PointResult result;
     result.point = point;
-    bool refused = false;
-    std::string refusal;
-    try {
-      (void)compose(s);
-    } catch (const InputError& e) {
-      refused = true;
-      refusal = e.what();
-    }
+    const std::string refusal = refusal_of(s);
+    const bool refused = !refusal.empty();
     s.stability_check = Scene::StabilityPolicy::Off;
     double lowest = std::numeric_limits<double>::infinity(); // the centre's lowest height
     const BounceRun run = run_bounces(

@@ -43,14 +43,8 @@ public:
     result.table.columns = {"omega0_dt", "stable_limit", "expected_stable",
                             "refused",   "detected",     "max_apex_over_h0"};
     // 1. The check before the run.
-    bool refused = false;
-    std::string refusal;
-    try {
-      (void)compose(s);
-    } catch (const InputError& err) {
-      refused = true;
-      refusal = err.what();
-    }
+    const std::string refusal = refusal_of(s);
+    const bool refused = !refusal.empty();
     // 2. The run itself, with the check off.
     s.stability_check = Scene::StabilityPolicy::Off;
     const BounceRun run = run_bounces(s, near_limit ? 1000000 : 3);

@@ -2,6 +2,7 @@
 #include "core/simulation.hpp"
 #include "harness/registry.hpp"
 #include "harness/runner.hpp"
+#include "harness/study.hpp"
 #include "io/scene_outputs.hpp"
 #include "io/scene_yaml.hpp"
 #include "stability/stability_map.hpp"
@@ -62,6 +63,14 @@ int write_ctest_script(const Registry& reg, const std::string& path, const std::
         test(prefix + "." + p.label,
              fmt::format("{} --variant {} --point {}", c->name(), v, p.label));
     }
+    if (c->supports_study())
+      for (const auto& [integ, order] : c->study_spec().expected_order) {
+        const std::string name = c->name() + ".order." + integ;
+        out << fmt::format("add_test([=[{}]=] \"{}\" --data-root \"{}\" study {} --check-order {} "
+                           "--csv \"{}.csv\")\n",
+                           name, exe, root, c->name(), integ, name);
+        out << fmt::format("set_tests_properties([=[{}]=] PROPERTIES LABELS verification)\n", name);
+      }
     if (c->has_sweep_checks())
       test(c->name() + ".sweep",
            fmt::format("{} --variant {} --sweep-only", c->name(), variants.front()));
@@ -284,6 +293,17 @@ int main(int argc, char** argv) {
   bench->add_option("--threads", thread_counts, "thread counts to time")->delimiter(',');
   bench->add_flag("--json", json, "one JSON object per line");
 
+  auto* study = app.add_subcommand("study", "work-precision study of a case: every integrator "
+                                            "over a range of steps; CSV with error and cost");
+  std::string study_case, study_csv, expect_integrator;
+  int repeats = 3;
+  study->add_option("case", study_case, "case name, e.g. DEM02")->required();
+  study->add_option("--csv", study_csv, "CSV file (default: out/study/CASE-study.csv)");
+  study->add_option("--repeats", repeats, "timed repeats per run (median), after a warm-up")
+      ->capture_default_str();
+  study->add_option("--check-order", expect_integrator,
+                    "only this integrator; exit 1 unless its observed order is the expected one");
+
   auto* map = app.add_subcommand("stability-map",
                                  "run the stability map of every integrator and write it as CSV");
   std::string map_csv = "out/stability/stability_map.csv";
@@ -317,6 +337,33 @@ int main(int argc, char** argv) {
       return list_cases(reg);
     if (*ctest)
       return write_ctest_script(reg, ctest_file, exe, data_root);
+    if (*study) {
+      const Case* sc = reg.find(study_case);
+      if (!sc) {
+        fmt::print(stderr, "vdem study: unknown case '{}' (see vdem list)\n", study_case);
+        return kBadInput;
+      }
+      std::vector<std::string> integs = integrator_names();
+      if (!expect_integrator.empty())
+        integs = {expect_integrator};
+      const StudyResult r = run_study(*sc, integs, expect_integrator.empty() ? repeats : 1, stderr);
+      const std::string csv_path =
+          study_csv.empty() ? fmt::format("out/study/{}-study.csv", sc->name()) : study_csv;
+      write_study_csv(csv_path, *sc, r);
+      const StudySpec spec = sc->study_spec();
+      bool ok = true;
+      for (const auto& [name, order] : r.observed_order) {
+        const auto e = spec.expected_order.find(name);
+        const bool has = e != spec.expected_order.end();
+        const bool pass = has && std::abs(order - e->second) <= spec.order_tolerance;
+        ok = ok && pass;
+        fmt::print("{}: observed order {:.3f} (expected {} +- {}): {}\n", name, order,
+                   has ? fmt::format("{}", e->second) : "?", spec.order_tolerance,
+                   pass ? "PASS" : "FAIL");
+      }
+      fmt::print("why: {}\nCSV written to {}\n", spec.why, csv_path);
+      return expect_integrator.empty() || ok ? 0 : kFail;
+    }
     const Case* c = reg.find(case_name);
     if (!c) {
       fmt::print(stderr, "vdem verify: unknown case '{}' (see vdem list)\n", case_name);

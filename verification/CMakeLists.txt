@@ -4,6 +4,7 @@ add_library(vdem_verification
   harness/case_config.cpp
   harness/registry.cpp
   harness/runner.cpp
+  harness/study.cpp
   cases/all_cases.cpp
   cases/dem02_bouncing_particle/dem02.cpp
   cases/head_on_collision/head_on_collision.cpp

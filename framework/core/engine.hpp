@@ -50,7 +50,10 @@ public:
 #endif
     const long last = static_cast<long>(std::llround((t_end - t0_) / dt_));
     while (steps_ < last) {
-      integrator_.step(p_, dt_, [this] { forces_.evaluate(p_); });
+      integrator_.step(p_, dt_, [this] {
+        forces_.evaluate(p_);
+        ++evaluations_;
+      });
       ++steps_;
       check_health();
       if (!observer(static_cast<const Engine&>(*this)))
@@ -66,6 +69,9 @@ public:
   }
   long steps() const {
     return steps_;
+  }
+  long force_evaluations() const { // after the initial one
+    return evaluations_;
   }
   double dt() const {
     return dt_;
@@ -144,6 +150,7 @@ private:
   double dt_;
   double t0_ = 0.0;
   long steps_ = 0;
+  long evaluations_ = 0;
   EngineLimits limits_;
 };
 

@@ -34,6 +34,7 @@ struct RunStats {
   long steps = 0;          // time steps taken
   double wall_seconds = 0; // wall time of the simulation
   std::string integrator;
+  long force_evaluations = 0;
 };
 
 struct PointResult {
@@ -63,6 +64,29 @@ struct SweepResult {
   }
 };
 
+// One run of a work-precision study: an integrator at a step, its error and its cost.
+// How a case's study is run and what it must show.
+struct StudySpec {
+  std::string point; // the parameter point studied
+  double max_fraction = 0.1, min_fraction = 5e-4;
+  int count = 12;                               // steps, log-spaced between the two
+  double fit_below = 0.02;                      // the order is fitted on fractions at or below this
+  std::map<std::string, double> expected_order; // by integrator
+  double order_tolerance = 0.3;                 // |observed - expected|
+  std::string why;                              // the reason for the expected order
+};
+
+struct StudyRun {
+  std::string integrator;
+  double fraction = 0; // dt over the collision time the case's rule uses
+  double dt = 0;       // s
+  long steps = 0;
+  long force_evaluations = 0;
+  double max_error = 0; // max relative error of the observables against the analytic reference
+  double rms_error = 0;
+  double wall_seconds = 0;
+};
+
 class Case {
 public:
   virtual ~Case() = default;
@@ -77,6 +101,14 @@ public:
   // CTest labels of its tests: verification cases check analytic values; stability cases
   // (label stability) check that a hard setting stays bounded or is detected.
   virtual std::vector<std::string> labels() const { return {"verification"}; }
+  // Work-precision studies: a case that supports them runs one point with a given integrator and
+  // step (a fraction of its collision time) and reports error and cost.
+  virtual bool supports_study() const { return false; }
+  virtual StudySpec study_spec() const { return {}; }
+  virtual StudyRun study_run(const Point& /*point*/, const std::string& /*integrator*/,
+                             double /*fraction*/) const {
+    return {};
+  }
   // Whether sweep_checks has anything to say (a CTest test CASE.sweep runs it).
   virtual bool has_sweep_checks() const { return false; }
   // Checks across a whole sweep (for example a trend over a parameter); none by default.

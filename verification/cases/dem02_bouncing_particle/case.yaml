@@ -30,3 +30,19 @@ variants:
     reference_table: data/mfix-reference/POST_HEIGHT.dat
     tolerances:
       vs_mfix_percent: 2.0e-5   # README: MFIX's table prints 8 decimals
+# Work-precision study (vdem study DEM02): every integrator over steps from t_c/10 to t_c/2000 at
+# one point; the observed order of the error against the exact solution is asserted (CTest
+# DEM02.order.<integrator>).
+study:
+  point: kn5e5.en0.9
+  max_fraction: 0.1
+  min_fraction: 5.0e-4
+  count: 30
+  fit_below: 0.02           # fit the order where the error is asymptotic
+  expected_order: {symplectic_euler: 1.0, velocity_verlet: 1.0, adams_bashforth_mfix: 1.0}
+  order_tolerance: 0.3
+  why: >-
+    The force switches on with a jump (the dashpot term at the first instant of overlap), and none
+    of these schemes locates the onset inside its step, so each loses a first-order amount at
+    every impact whatever its order on smooth problems (references.md section 3; Tuley et al.
+    2010).

@@ -36,6 +36,7 @@ struct Config {
   std::string name, requirement, source, scene;
   std::vector<double> k_n, e_n;
   std::vector<std::pair<std::string, Variant>> variants;
+  StudySpec study;
 };
 
 std::vector<double> number_list(const YamlReader& r, const YAML::Node& n, const std::string& key) {
@@ -94,7 +95,7 @@ Variant read_variant(const YamlReader& r, const YAML::Node& n, const std::string
 Config read_config(const std::string& path) {
   const YAML::Node root = load_yaml_file(path);
   const YamlReader r(path);
-  r.allow_keys(root, "", {"name", "requirement", "source", "scene", "sweep", "variants"});
+  r.allow_keys(root, "", {"name", "requirement", "source", "scene", "sweep", "variants", "study"});
   Config c;
   c.file = path;
   c.name = r.text(r.child(root, "", "name"), "name");
@@ -113,6 +114,26 @@ Config read_config(const std::string& path) {
   }
   if (c.variants.empty() || c.variants.front().first != "default")
     r.fail("variants", "the first variant must be 'default'", vars);
+  const YAML::Node st = r.child(root, "", "study");
+  r.allow_keys(st, "study",
+               {"point", "max_fraction", "min_fraction", "count", "fit_below", "expected_order",
+                "order_tolerance", "why"});
+  c.study.point = r.text(r.child(st, "study", "point"), "study.point");
+  c.study.max_fraction = positive(r, r.child(st, "study", "max_fraction"), "study.max_fraction");
+  c.study.min_fraction = positive(r, r.child(st, "study", "min_fraction"), "study.min_fraction");
+  c.study.count = static_cast<int>(r.integer(r.child(st, "study", "count"), "study.count"));
+  c.study.fit_below = positive(r, r.child(st, "study", "fit_below"), "study.fit_below");
+  c.study.order_tolerance =
+      positive(r, r.child(st, "study", "order_tolerance"), "study.order_tolerance");
+  c.study.why = r.text(r.child(st, "study", "why"), "study.why");
+  const YAML::Node eo = r.child(st, "study", "expected_order");
+  r.require_map(eo, "study.expected_order");
+  for (const auto& kv : eo) {
+    const auto name = kv.first.as<std::string>();
+    if (!integrator_from_string(name))
+      r.fail("study.expected_order." + name, "unknown integrator", kv.first);
+    c.study.expected_order[name] = positive(r, kv.second, "study.expected_order." + name);
+  }
   return c;
 }
 
@@ -193,8 +214,39 @@ public:
     return pts;
   }
 
+  bool supports_study() const override { return true; }
+  StudySpec study_spec() const override { return study_; }
+
+  // The default variant at another integrator and step; errors over the bounces against the
+  // exact soft-contact solution (error_vs_exact_pct, column 8).
+  StudyRun study_run(const Point& point, const std::string& integrator,
+                     double fraction) const override {
+    Variant v = variant("default");
+    const auto kind = integrator_from_string(integrator);
+    if (!kind)
+      throw std::invalid_argument("unknown integrator '" + integrator + "'");
+    v.integrator = *kind;
+    v.time_step = {TimeStepSpec::Kind::FractionOfCollisionTime, fraction};
+    const PointResult r = run_with(point, "default", v);
+    StudyRun out{
+        integrator, fraction, r.stats.dt,          r.stats.steps, r.stats.force_evaluations,
+        0.0,        0.0,      r.stats.wall_seconds};
+    double sum2 = 0.0;
+    for (const auto& row : r.table.rows) {
+      const double e = std::abs(row[8]) / 100.0;
+      out.max_error = std::max(out.max_error, e);
+      sum2 += e * e;
+    }
+    out.rms_error = r.table.rows.empty() ? 0.0 : std::sqrt(sum2 / r.table.rows.size());
+    return out;
+  }
+
   PointResult run(const Point& point, const std::string& variant_name) const override {
-    const Variant& v = variant(variant_name);
+    return run_with(point, variant_name, variant(variant_name));
+  }
+
+  PointResult run_with(const Point& point, const std::string& variant_name,
+                       const Variant& v) const {
     const double k = point.values.at("k_n"), e = point.values.at("e_n");
     Scene s = load_scene(path(c_.scene));
     s.contact.k_n = s.contact.k_n_wall = k;
@@ -226,6 +278,7 @@ public:
           result.stats.dt = engine.dt();
           result.stats.steps = engine.steps();
           result.stats.integrator = engine.integrator_name();
+          result.stats.force_evaluations = engine.force_evaluations() + 1; // with the initial one
         },
         sim);
     result.stats.wall_seconds =
@@ -367,6 +420,7 @@ private:
 
   std::string root_;
   Config c_;
+  StudySpec study_ = c_.study;
 };
 
 } // namespace

@@ -1,0 +1,195 @@
+#!/usr/bin/env python3
+"""Regenerates doc/verification-report.md and its figures from fresh runs:
+
+    cmake --build --preset default && /usr/bin/python3 tools/report/make_report.py
+
+Runs `vdem verify DEM02` (both variants) and `vdem study DEM02`, then draws with matplotlib:
+the seed's two figures from our runs (apex height against bounce with the hard-sphere lines;
+percent difference against bounce, the three k_n side by side), MFIX's way beside MFIX's
+published table, and the work-precision diagram with the error against the step.
+"""
+import csv
+import math
+import os
+import subprocess
+import sys
+from collections import defaultdict
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+VDEM = os.path.join(ROOT, "build", "apps", "vdem")
+OUT = os.path.join(ROOT, "out", "report")
+IMG = os.path.join(ROOT, "doc", "images")
+KN = [5e4, 5e5, 5e6]
+
+
+def run(args):
+    subprocess.run([VDEM] + args, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, cwd=ROOT)
+
+
+def rows(path):
+    return list(csv.DictReader(open(path)))
+
+
+def by_point(data):
+    out = defaultdict(list)
+    for r in data:
+        out[(float(r["k_n"]), float(r["e_n"]))].append(r)
+    return out
+
+
+def main():
+    os.makedirs(OUT, exist_ok=True)
+    os.makedirs(IMG, exist_ok=True)
+    run(["verify", "DEM02", "--csv", os.path.join(OUT, "dem02.csv")])
+    run(["verify", "DEM02", "--variant", "mfix", "--csv", os.path.join(OUT, "dem02_mfix.csv")])
+    run(["study", "DEM02", "--csv", os.path.join(OUT, "dem02_study.csv")])
+    default = by_point(rows(os.path.join(OUT, "dem02.csv")))
+    mfix = by_point(rows(os.path.join(OUT, "dem02_mfix.csv")))
+    study = rows(os.path.join(OUT, "dem02_study.csv"))
+    ens = sorted({e for _, e in default}, reverse=True)
+    colours = dict(zip(ens, plt.cm.viridis([i / (len(ens) - 1) for i in range(len(ens))])))
+
+    # Seed fig. 4.5: apex against bounce, hard-sphere lines, our runs as symbols.
+    fig, axes = plt.subplots(1, 3, figsize=(13, 4), sharey=True)
+    for ax, k in zip(axes, KN):
+        for e in ens:
+            pts = default[(k, e)]
+            b = [int(float(r["bounce"])) for r in pts]
+            ax.plot(b, [float(r["apex_hard_sphere_m"]) for r in pts], "-", c=colours[e], lw=1)
+            ax.plot(b, [float(r["apex_sim_m"]) for r in pts], "o", c=colours[e], ms=4,
+                    label=f"e_n = {e:g}")
+        ax.set_title(f"k_n = {k:g} N/m")
+        ax.set_xlabel("bounce k")
+    axes[0].set_ylabel("apex height of the centre (m)")
+    axes[0].legend(fontsize=8)
+    fig.suptitle("DEM02: vdem (symbols) against the hard-sphere apex (lines), seed fig. 4.5")
+    fig.tight_layout()
+    fig.savefig(os.path.join(IMG, "dem02_apex.png"), dpi=100)
+
+    # Seed fig. 4.6: percent difference from the hard-sphere apex, with the exact soft model.
+    fig, axes = plt.subplots(1, 3, figsize=(13, 4), sharey=True)
+    for ax, k in zip(axes, KN):
+        for e in ens:
+            if e >= 1.0:
+                continue
+            pts = default[(k, e)]
+            b = [int(float(r["bounce"])) for r in pts]
+            ax.plot(b, [abs(float(r["diff_hs_exact_pct"])) for r in pts], "-", c=colours[e], lw=1)
+            ax.plot(b, [abs(float(r["diff_hs_sim_pct"])) for r in pts], "o", c=colours[e], ms=4,
+                    label=f"e_n = {e:g}")
+        ax.set_title(f"k_n = {k:g} N/m")
+        ax.set_xlabel("bounce k")
+    axes[0].set_ylabel("|apex - hard-sphere apex| / hard-sphere apex (%)")
+    axes[0].legend(fontsize=8)
+    fig.suptitle("DEM02: difference from the hard-sphere formula, vdem (symbols) and the exact "
+                 "soft model (lines), seed fig. 4.6")
+    fig.tight_layout()
+    fig.savefig(os.path.join(IMG, "dem02_difference.png"), dpi=100)
+
+    # MFIX's way beside MFIX's table.
+    fig, axes = plt.subplots(1, 3, figsize=(13, 4), sharey=True)
+    worst_mfix = 0.0
+    for ax, k in zip(axes, KN):
+        for e in ens:
+            pts = mfix[(k, e)]
+            b = [int(float(r["bounce"])) for r in pts]
+            ax.plot(b, [float(r["apex_mfix_m"]) for r in pts], "-", c=colours[e], lw=2, alpha=0.5)
+            ax.plot(b, [float(r["apex_vdem_m"]) for r in pts], ".", c=colours[e], ms=4,
+                    label=f"e_n = {e:g}")
+            worst_mfix = max([worst_mfix] + [abs(float(r["vdem_vs_mfix_pct"])) for r in pts])
+        ax.set_title(f"k_n = {k:g} N/m")
+        ax.set_xlabel("apex number (MFIX's rule)")
+    axes[0].set_ylabel("apex height (m)")
+    axes[0].legend(fontsize=8)
+    fig.suptitle("DEM02 run as MFIX runs it: vdem (dots) on MFIX's published heights (lines)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(IMG, "dem02_mfix.png"), dpi=100)
+
+    # Work-precision and error against step.
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(12, 4.5))
+    orders = {}
+    for integ in ["symplectic_euler", "velocity_verlet", "adams_bashforth_mfix"]:
+        pts = [r for r in study if r["integrator"] == integ]
+        err = [float(r["max_relative_error"]) for r in pts]
+        a1.loglog(err, [float(r["wall_seconds_median"]) for r in pts], "o-", ms=3, label=integ)
+        orders[integ] = float(pts[0]["observed_order"])
+        a2.loglog([float(r["fraction_of_collision_time"]) for r in pts],
+                  [float(r["rms_relative_error"]) for r in pts], "o-", ms=3,
+                  label=f"{integ} (order {orders[integ]:.2f})")
+    a1.set_xlabel("max relative apex error vs the exact solution")
+    a1.set_ylabel("wall time of the run (s, median)")
+    a1.set_title("work-precision, DEM02 k_n = 5e5, e_n = 0.9")
+    a2.set_xlabel("dt / t_c")
+    a2.set_ylabel("rms relative apex error")
+    a2.set_title("error against step, observed orders fitted below dt = t_c/50")
+    for a in (a1, a2):
+        a.grid(True, which="both", alpha=0.3)
+        a.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(IMG, "dem02_work_precision.png"), dpi=100)
+
+    worst_default = max(abs(float(r["error_vs_exact_pct"])) for pts in default.values() for r in pts)
+    peaks = {k: max(abs(float(r["diff_hs_sim_pct"])) for (kk, e), pts in default.items()
+                    if kk == k and e < 1 for r in pts) for k in KN}
+    write_report(worst_default, worst_mfix, peaks, orders, study)
+    print("make_report.py: doc/verification-report.md and doc/images/dem02_*.png written")
+
+
+def write_report(worst_default, worst_mfix, peaks, orders, study):
+    fastest = {}
+    for r in study:
+        if float(r["max_relative_error"]) <= 1e-3:
+            w = float(r["wall_seconds_median"])
+            fastest[r["integrator"]] = min(fastest.get(r["integrator"], math.inf), w)
+    text = f"""# Verification report: DEM02
+
+Generated by `tools/report/make_report.py` from fresh runs of `vdem verify DEM02` (both
+variants) and `vdem study DEM02`; rerun it to regenerate this page and its figures. Numbers
+below are from the run that wrote it.
+
+## The seed's figures, from our runs
+
+![apex heights](images/dem02_apex.png)
+
+![difference from the hard-sphere formula](images/dem02_difference.png)
+
+With velocity Verlet at dt = t_c/2000 every apex of the 18 points is within
+{worst_default:.3f} % of the exact soft-contact solution (the case's bound: 0.1 %). What remains
+between the symbols and the hard-sphere lines is the soft model itself, not the integrator:
+the exact soft model's curves (lines in the second figure) lie on our symbols. The peak
+difference falls as k_n grows, as the seed reports: {peaks[5e4]:.2f} % at k_n = 5e4,
+{peaks[5e5]:.2f} % at 5e5, {peaks[5e6]:.2f} % at 5e6 (the manual: about 8.1-8.5, 2.1-3.2 and
+0.7-1.1 %, which include MFIX's resting heights after the particle stops).
+
+## MFIX's way, beside MFIX's table
+
+![MFIX's way](images/dem02_mfix.png)
+
+Run as MFIX's test deck runs it (Adams-Bashforth, dt = particle-particle TCOLL/50, apex at every
+sign change of v_z, g = 9.80665, 10 s), vdem reproduces MFIX's published heights
+(data/mfix-reference/POST_HEIGHT.dat) to within {worst_mfix:.2g} %, the rounding of the table's
+8 printed decimals, at all 18 points and every listed apex: the same model, scheme and step give
+the same numbers.
+
+## Speed against error
+
+![work-precision](images/dem02_work_precision.png)
+
+Every classic scheme is first order across a contact (observed orders:
+{", ".join(f"{k} {v:.2f}" for k, v in orders.items())}; asserted by the `DEM02.order.*` tests),
+because the dashpot force switches on with a jump that none of them locates inside its step
+(references.md section 3). At equal error their costs are close; the cheapest run reaching
+0.1 % took {", ".join(f"{k} {v * 1e3:.1f} ms" for k, v in sorted(fastest.items()))}. An
+integrator that locates contact onset and end inside the step, and is of higher order during
+contact, is the way to error falling faster than first order; it is not built yet.
+"""
+    open(os.path.join(ROOT, "doc", "verification-report.md"), "w").write(text)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,79 @@
+#include "harness/study.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+namespace vdem::verification {
+
+StudyResult run_study(const Case& c, const std::vector<std::string>& integrators, int repeats,
+                      std::FILE* progress) {
+  if (!c.supports_study())
+    throw std::invalid_argument(fmt::format("case {} has no work-precision study", c.name()));
+  const StudySpec spec = c.study_spec();
+  const std::vector<Point> points = c.points(c.variants().front());
+  const auto it = std::find_if(points.begin(), points.end(),
+                               [&](const Point& p) { return p.label == spec.point; });
+  if (it == points.end())
+    throw std::invalid_argument(fmt::format("case {}: no point '{}'", c.name(), spec.point));
+  StudyResult result;
+  const int total = static_cast<int>(integrators.size()) * spec.count;
+  int done = 0;
+  for (const std::string& integ : integrators) {
+    std::vector<double> log_dt, log_err;
+    for (int i = 0; i < spec.count; ++i) {
+      const double f = spec.max_fraction *
+                       std::pow(spec.min_fraction / spec.max_fraction, i / double(spec.count - 1));
+      (void)c.study_run(*it, integ, f); // warm-up
+      std::vector<double> walls;
+      StudyRun run;
+      for (int k = 0; k < std::max(1, repeats); ++k) {
+        run = c.study_run(*it, integ, f);
+        walls.push_back(run.wall_seconds);
+      }
+      std::nth_element(walls.begin(), walls.begin() + walls.size() / 2, walls.end());
+      run.wall_seconds = walls[walls.size() / 2];
+      result.runs.push_back(run);
+      if (f <= spec.fit_below * (1 + 1e-12) && run.rms_error > 0) {
+        log_dt.push_back(std::log(run.dt));
+        log_err.push_back(std::log(run.rms_error));
+      }
+      if (progress)
+        fmt::print(progress,
+                   "[{:>3}/{}] {:<22} dt = t_c x {:<9.3g} max error {:.3e}  rms {:.3e}  "
+                   "{:.4f} s\n",
+                   ++done, total, integ, f, run.max_error, run.rms_error, run.wall_seconds);
+    }
+    // Least-squares slope of log(error) against log(dt).
+    const double n = static_cast<double>(log_dt.size());
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (std::size_t k = 0; k < log_dt.size(); ++k) {
+      sx += log_dt[k], sy += log_err[k], sxx += log_dt[k] * log_dt[k],
+          sxy += log_dt[k] * log_err[k];
+    }
+    result.observed_order[integ] =
+        n >= 2 ? (n * sxy - sx * sy) / (n * sxx - sx * sx) : std::nan("");
+  }
+  return result;
+}
+
+void write_study_csv(const std::string& path, const Case& c, const StudyResult& r) {
+  const auto parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty())
+    std::filesystem::create_directories(parent);
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f)
+    throw std::runtime_error(path + ": cannot be created for writing");
+  fmt::print(f, "case,point,integrator,fraction_of_collision_time,dt_s,steps,force_evaluations,"
+                "max_relative_error,rms_relative_error,wall_seconds_median,observed_order\n");
+  for (const StudyRun& s : r.runs)
+    fmt::print(f, "{},{},{},{:.6g},{:.6g},{},{},{:.6g},{:.6g},{:.6g},{:.4f}\n", c.name(),
+               c.study_spec().point, s.integrator, s.fraction, s.dt, s.steps, s.force_evaluations,
+               s.max_error, s.rms_error, s.wall_seconds, r.observed_order.at(s.integrator));
+  std::fclose(f);
+}
+
+} // namespace vdem::verification

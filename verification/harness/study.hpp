@@ -1,0 +1,25 @@
+#pragma once
+// Work-precision studies: every integrator over a range of steps at one point of a case, with
+// error and cost per run (wall time the median of repeats after a warm-up), and each integrator's
+// observed order of convergence fitted by least squares.
+#include "harness/case.hpp"
+
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace vdem::verification {
+
+struct StudyResult {
+  std::vector<StudyRun> runs;
+  std::map<std::string, double> observed_order; // slope of log(rms error) against log(dt)
+};
+
+// Throws std::invalid_argument if the case has no study or the point is unknown. Prints a line
+// per run on `progress` (may be null).
+StudyResult run_study(const Case& c, const std::vector<std::string>& integrators, int repeats,
+                      std::FILE* progress);
+void write_study_csv(const std::string& path, const Case& c, const StudyResult& r);
+
+} // namespace vdem::verification

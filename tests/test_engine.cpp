@@ -148,3 +148,30 @@ TEST(Engine, StableBounceRunsToTheEnd) {
       },
       sim);
 }
+
+TEST(EventRk4, PairCollisionRestitutionAtACoarseStep) {
+  // The event-locating integrator on a particle pair (a Verlet list finds the contact about to
+  // begin): at only ~50 steps per contact the restitution is right to 1e-6 (measured 1.1e-7: RK4
+  // truncation at pi/50 per step), where velocity
+  // Verlet needs t_c/2000 for 1e-4 (HEADON).
+  Scene s = parse_scene(kPair, "pair");
+  s.particles[1].position = Vec3(0.03, 0.0, 0.0); // head-on along x
+  s.particles[0].velocity = Vec3(1.0, 0.0, 0.0);
+  s.particles[1].velocity = Vec3(-1.0, 0.0, 0.0);
+  s.particles[1].radius = s.particles[0].radius;
+  s.integrator = IntegratorKind::EventRk4;
+  s.time_step = {TimeStepSpec::Kind::FractionOfCollisionTime, 0.02};
+  Simulation sim = compose(s);
+  std::visit(
+      [&](auto& e) {
+        e.run(0.1);
+        const Particles& p = e.particles();
+        const double m = p.mass[0];
+        const double e_exact =
+            restitution_from_damping(damping_from_restitution(0.7, m / 2, 1e4), m / 2, 1e4);
+        const double e_out = (p.velocity[1].x() - p.velocity[0].x()) / 2.0;
+        EXPECT_NEAR(e_out, e_exact, 1e-6);
+        EXPECT_NEAR(e_exact, 0.7, 1e-12);
+      },
+      sim);
+}

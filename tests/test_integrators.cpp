@@ -18,11 +18,21 @@ Particles one_particle(double x0, double v0) {
 }
 
 // x'' = -w^2 x - 2 b x' from x = 1, v = 0; returns the position error at t_end.
+// A smooth force with nothing to freeze: what an event-locating integrator sees between events.
+template <class F> struct Smooth {
+  F f;
+  void operator()() const { f(); }
+  void freeze() const {}
+  void unfreeze() const {}
+  bool changed() const { return false; }
+};
+template <class F> Smooth(F) -> Smooth<F>;
+
 template <class Integrator> double oscillator_error(double w, double b, double dt, double t_end) {
   Particles p = one_particle(1.0, 0.0);
-  const auto evaluate = [&] {
+  const auto evaluate = Smooth{[&] {
     p.acceleration[0] = Vec3(-w * w * p.position[0].x() - 2.0 * b * p.velocity[0].x(), 0, 0);
-  };
+  }};
   evaluate();
   Integrator integ;
   const long n = std::lround(t_end / dt);
@@ -66,6 +76,11 @@ TEST(VelocityVerlet, SecondOrderWithoutDampingFirstOrderWithIt) {
 TEST(AdamsBashforthMfix, SecondOrderWithAndWithoutDamping) {
   EXPECT_NEAR(observed_order<AdamsBashforthMfix>(0.0), 2.0, 0.15);
   EXPECT_NEAR(observed_order<AdamsBashforthMfix>(0.3), 2.0, 0.15);
+}
+
+TEST(EventRk4, FourthOrderWithAndWithoutDamping) {
+  EXPECT_NEAR(observed_order<EventRk4>(0.0), 4.0, 0.15);
+  EXPECT_NEAR(observed_order<EventRk4>(0.3), 4.0, 0.15);
 }
 
 TEST(Integrators, FreeFallExactForVerletAndAdamsBashforth) {

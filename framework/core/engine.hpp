@@ -50,10 +50,7 @@ public:
 #endif
     const long last = static_cast<long>(std::llround((t_end - t0_) / dt_));
     while (steps_ < last) {
-      integrator_.step(p_, dt_, [this] {
-        forces_.evaluate(p_);
-        ++evaluations_;
-      });
+      integrator_.step(p_, dt_, System{this});
       ++steps_;
       check_health();
       if (!observer(static_cast<const Engine&>(*this)))
@@ -94,6 +91,19 @@ public:
   }
 
 private:
+  // What an integrator sees of the engine: called, it re-evaluates accelerations at the current
+  // state; freeze / unfreeze / changed serve integrators that locate contact events.
+  struct System {
+    Engine* e;
+    void operator()() const {
+      e->forces_.evaluate(e->p_);
+      ++e->evaluations_;
+    }
+    void freeze() const { e->forces_.freeze(e->p_); }
+    void unfreeze() const { e->forces_.unfreeze(); }
+    bool changed() const { return e->forces_.changed(e->p_); }
+  };
+
   // One pass: a NaN or infinity anywhere in the state makes the kinetic energy non-finite.
   void check_health() const {
     double ke = 0.0, position_sum = 0.0, travel2 = 0.0; // travel: (|v| dt / r)^2

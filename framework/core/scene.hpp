@@ -48,7 +48,7 @@ struct ParticleSpec {
   int material = 0;
 };
 
-enum class IntegratorKind { SymplecticEuler, VelocityVerlet, AdamsBashforthMfix };
+enum class IntegratorKind { SymplecticEuler, VelocityVerlet, AdamsBashforthMfix, EventRk4 };
 
 struct TimeStepSpec {
   enum class Kind {

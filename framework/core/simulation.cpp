@@ -15,10 +15,11 @@
 namespace vdem {
 
 namespace {
-constexpr std::array<std::pair<IntegratorKind, const char*>, 3> kIntegrators{{
+constexpr std::array<std::pair<IntegratorKind, const char*>, 4> kIntegrators{{
     {IntegratorKind::SymplecticEuler, SymplecticEuler::name},
     {IntegratorKind::VelocityVerlet, VelocityVerlet::name},
     {IntegratorKind::AdamsBashforthMfix, AdamsBashforthMfix::name},
+    {IntegratorKind::EventRk4, EventRk4::name},
 }};
 
 double lightest_mass(const Particles& p) {
@@ -194,7 +195,12 @@ bool scene_has_pair_contacts(const Scene& scene) {
 }
 
 NeighborMethod resolve_neighbor_method(const Scene& scene) {
-  return scene.particles.size() > 1 ? scene.neighbor_search.method : NeighborMethod::None;
+  if (scene.particles.size() <= 1 || scene.neighbor_search.method == NeighborMethod::None)
+    return NeighborMethod::None;
+  // Event location looks for contacts about to begin in the pair list: it needs a skin.
+  if (scene.integrator == IntegratorKind::EventRk4)
+    return NeighborMethod::VerletList;
+  return scene.neighbor_search.method;
 }
 
 double resolve_skin(const Scene& scene) {
@@ -263,6 +269,8 @@ Simulation compose(const Scene& scene) {
     return build<VelocityVerlet>(scene, std::move(particles), dt);
   case IntegratorKind::AdamsBashforthMfix:
     return build<AdamsBashforthMfix>(scene, std::move(particles), dt);
+  case IntegratorKind::EventRk4:
+    return build<EventRk4>(scene, std::move(particles), dt);
   }
   return build<VelocityVerlet>(scene, std::move(particles), dt);
 }

@@ -32,8 +32,9 @@ struct variant_cat<std::variant<A...>, std::variant<B...>, Rest...>
 
 using Simulation = typename variant_cat<
     EnginesOf<SymplecticEuler, LsdForces>, EnginesOf<VelocityVerlet, LsdForces>,
-    EnginesOf<AdamsBashforthMfix, LsdForces>, EnginesOf<SymplecticEuler, HertzForces>,
-    EnginesOf<VelocityVerlet, HertzForces>, EnginesOf<AdamsBashforthMfix, HertzForces>>::type;
+    EnginesOf<AdamsBashforthMfix, LsdForces>, EnginesOf<EventRk4, LsdForces>,
+    EnginesOf<SymplecticEuler, HertzForces>, EnginesOf<VelocityVerlet, HertzForces>,
+    EnginesOf<AdamsBashforthMfix, HertzForces>, EnginesOf<EventRk4, HertzForces>>::type;
 
 struct CollisionTimes {
   // Damped collision time of the scene's lightest particle, s (MFIX's TCOLL); infinite if the

@@ -30,9 +30,17 @@ template <class Integrator> Eigen::MatrixXd step_matrix(double w_dt, double zeta
     p.acceleration[0].x() = e[2];
     if constexpr (std::is_same_v<Integrator, AdamsBashforthMfix>)
       integ.previous_acceleration = {Vec3(e[3], 0, 0)};
-    integ.step(p, w_dt, [&] {
-      p.acceleration[0].x() = -p.position[0].x() - 2.0 * zeta * p.velocity[0].x();
-    });
+    struct Oscillator { // no contacts to freeze: one smooth linear force
+      Particles& p;
+      double zeta;
+      void operator()() const {
+        p.acceleration[0].x() = -p.position[0].x() - 2.0 * zeta * p.velocity[0].x();
+      }
+      void freeze() const {}
+      void unfreeze() const {}
+      bool changed() const { return false; }
+    };
+    integ.step(p, w_dt, Oscillator{p, zeta});
     m(0, c) = p.position[0].x();
     m(1, c) = p.velocity[0].x();
     m(2, c) = p.acceleration[0].x();
@@ -56,6 +64,8 @@ double amplification(IntegratorKind integrator, double w_dt, double zeta) {
     return spectral_radius(step_matrix<VelocityVerlet>(w_dt, zeta));
   case IntegratorKind::AdamsBashforthMfix:
     return spectral_radius(step_matrix<AdamsBashforthMfix>(w_dt, zeta));
+  case IntegratorKind::EventRk4:
+    return spectral_radius(step_matrix<EventRk4>(w_dt, zeta));
   }
   return std::numeric_limits<double>::infinity();
 }

@@ -33,18 +33,32 @@ public:
     });
     deepest_wall_overlap_ratio_ = 0.0;
     if constexpr (Search::has_pairs) {
-      if (search_.update(p))
+      if (!frozen_ && search_.update(p))
         rebuild_wall_candidates(p, search_.skin());
-      for (const WallCandidate& c : wall_candidates_)
-        wall_contact(p, c.particle, walls_[c.wall]);
+      for (std::size_t k = 0; k < wall_candidates_.size(); ++k)
+        wall_contact(p, wall_candidates_[k].particle, walls_[wall_candidates_[k].wall], k);
       pair_contacts(p);
     } else {
       for (std::size_t i = 0; i < n; ++i)
-        for (const PlaneWall& w : walls_)
-          wall_contact(p, i, w);
+        for (std::size_t w = 0; w < walls_.size(); ++w)
+          wall_contact(p, i, walls_[w], i * walls_.size() + w);
     }
     for_each_index(
         n, [&](std::size_t i) { p.acceleration[i] = p.force[i] * p.inv_mass[i] + gravity_; });
+  }
+
+  // For event-locating integrators: freeze() fixes which contacts act, those touching now. While
+  // frozen, each of them acts with its law continued smoothly past zero overlap and no other
+  // does, so forces are smooth in the state; changed() says whether the set of touching contacts
+  // at the current state differs from the frozen one (a contact began or ended).
+  void freeze(const Particles& p) {
+    touching(p, wall_active_, pair_active_);
+    frozen_ = true;
+  }
+  void unfreeze() { frozen_ = false; }
+  bool changed(const Particles& p) const {
+    touching(p, wall_now_, pair_now_);
+    return wall_now_ != wall_active_ || pair_now_ != pair_active_;
   }
 
   // Largest wall overlap / radius at the last evaluation; >= 1 means a centre crossed a wall.
@@ -61,11 +75,43 @@ private:
     std::uint32_t particle, wall;
   };
 
-  void wall_contact(Particles& p, std::size_t i, const PlaneWall& w) {
+  // Which wall contacts (by index) and pair-list entries touch at this state.
+  void touching(const Particles& p, std::vector<std::uint8_t>& walls,
+                std::vector<std::uint8_t>& pairs) const {
+    walls.clear();
+    pairs.clear();
+    if constexpr (Search::has_pairs) {
+      for (const WallCandidate& c : wall_candidates_)
+        walls.push_back(walls_[c.wall].overlap(p.position[c.particle], p.radius[c.particle]) > 0.0);
+      const HalfList& list = search_.pairs();
+      for (std::size_t i = 0; i + 1 < list.offsets.size(); ++i)
+        for (std::uint32_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+          const std::uint32_t j = list.neighbors[k];
+          const double reach = p.radius[i] + p.radius[j];
+          pairs.push_back((p.position[i] - p.position[j]).squaredNorm() < reach * reach);
+        }
+    } else {
+      for (std::size_t i = 0; i < p.size(); ++i)
+        for (const PlaneWall& w : walls_)
+          walls.push_back(w.overlap(p.position[i], p.radius[i]) > 0.0);
+    }
+  }
+
+  // The overlap a frozen contact acts with: continued below zero where the law allows it.
+  static double acting_overlap(double delta) {
+    return Law::continues_below_zero ? delta : std::max(delta, 0.0);
+  }
+
+  void wall_contact(Particles& p, std::size_t i, const PlaneWall& w, std::size_t index) {
     const double r = p.radius[i];
-    const double delta = w.overlap(p.position[i], r);
-    if (delta <= 0.0)
+    double delta = w.overlap(p.position[i], r);
+    if (frozen_) {
+      if (!wall_active_[index])
+        return;
+      delta = acting_overlap(delta);
+    } else if (delta <= 0.0) {
       return;
+    }
     const double rate = -w.normal.dot(p.velocity[i]);
     p.force[i] += wall_law_.force(delta, rate, p.mass[i], r, p.material[i], 0) * w.normal;
     ++p.contacts[i];
@@ -98,11 +144,11 @@ private:
       const Vec3 d = xi - p.position[j];
       const double reach = ri + p.radius[j];
       const double dist2 = d.squaredNorm();
-      if (dist2 >= reach * reach)
+      if (frozen_ ? !pair_active_[k] : dist2 >= reach * reach)
         continue;
       const double dist = std::sqrt(dist2);
       const Vec3 nrm = d / dist;
-      const double delta = reach - dist;
+      const double delta = frozen_ ? acting_overlap(reach - dist) : reach - dist;
       const double rate = -(vi - p.velocity[j]).dot(nrm);
       const double mj = p.mass[j], rj = p.radius[j];
       const Vec3 fij = pair_law_.force(delta, rate, mi * mj / (mi + mj), ri * rj / (ri + rj), ai,
@@ -159,6 +205,9 @@ private:
   int threads_;
   std::vector<WallCandidate> wall_candidates_;
   std::vector<std::vector<Ghost>> ghosts_;
+  bool frozen_ = false;
+  std::vector<std::uint8_t> wall_active_, pair_active_;   // the frozen set
+  mutable std::vector<std::uint8_t> wall_now_, pair_now_; // scratch for changed()
   double deepest_wall_overlap_ratio_ = 0.0;
 };
 

@@ -19,6 +19,8 @@ inline double effective_modulus(double e1, double nu1, double e2, double nu2) {
 }
 
 struct Hertz {
+  // delta^(3/2) has no continuation below zero: a frozen contact acts with delta clamped at 0.
+  static constexpr bool continues_below_zero = false;
   std::vector<double> estar; // E* of material pair (a, b) at a * stride + b, Pa
   int stride = 1;
   double damping_factor = 0.0; // 2 sqrt(5/6) |beta|

@@ -20,6 +20,9 @@ double restitution_from_damping(double eta_n, double m_eff, double k_n);
 double collision_time(double k_n, double eta_n, double m_eff);
 
 struct LinearSpringDashpot {
+  // A frozen contact (event-locating integrators) may act slightly past zero overlap: the linear
+  // law continues there smoothly.
+  static constexpr bool continues_below_zero = true;
   double k_n = 0.0;           // N/m
   double two_zeta_sqrt_k = 0; // eta_n = two_zeta_sqrt_k * sqrt(m*), so one law serves any pair
   EndOfContact end = EndOfContact::Pull;

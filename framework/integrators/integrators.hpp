@@ -60,4 +60,79 @@ struct AdamsBashforthMfix {
   }
 };
 
+// Classic RK4 with contact events located inside the step. Contacts are frozen over each
+// substep (the same set acts throughout, continued smoothly past zero overlap), so the forces
+// are smooth and RK4 keeps its fourth order; when the touching set changes within a substep,
+// the change is bracketed by bisection on the substep length to about 1e-13 of the step, the
+// substep is taken to just past it, and the next one starts with the new set. Free flight
+// under gravity is integrated exactly. Works for any number of particles and any law: the
+// events are found from the contacts themselves (for pairs this needs a neighbour list with a
+// skin, which compose gives it). Four force evaluations per step, about 45 RK4 substeps per
+// event.
+struct EventRk4 {
+  static constexpr const char* name = "event_rk4";
+  std::vector<Vec3> x0, v0, kx, kv, ax, av;
+
+  template <class System> void rk4(Particles& p, double h, System& sys) {
+    const std::size_t n = p.size();
+    // k1 from the accelerations already at the start state.
+    kx = p.velocity;
+    kv = p.acceleration;
+    ax = kx;
+    av = kv;
+    const double c[3] = {0.5 * h, 0.5 * h, h}, w[3] = {2.0, 2.0, 1.0};
+    for (int s = 0; s < 3; ++s) {
+      for (std::size_t i = 0; i < n; ++i) {
+        p.position[i] = x0[i] + c[s] * kx[i];
+        p.velocity[i] = v0[i] + c[s] * kv[i];
+      }
+      sys();
+      for (std::size_t i = 0; i < n; ++i) {
+        kx[i] = p.velocity[i];
+        kv[i] = p.acceleration[i];
+        ax[i] += w[s] * kx[i];
+        av[i] += w[s] * kv[i];
+      }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      p.position[i] = x0[i] + h / 6.0 * ax[i];
+      p.velocity[i] = v0[i] + h / 6.0 * av[i];
+    }
+    sys(); // accelerations at the end state (still frozen)
+  }
+
+  template <class System> void step(Particles& p, double dt, System&& sys) {
+    double remaining = dt;
+    while (remaining > 0.0) {
+      sys.freeze();
+      sys(); // accelerations of the frozen set at the start state
+      x0 = p.position;
+      v0 = p.velocity;
+      const std::vector<Vec3> a0 = p.acceleration;
+      const auto restart = [&] {
+        p.position = x0;
+        p.velocity = v0;
+        p.acceleration = a0;
+      };
+      rk4(p, remaining, sys);
+      if (!sys.changed())
+        break;
+      double lo = 0.0, hi = remaining;
+      while (hi - lo > 1e-13 * dt) {
+        const double mid = 0.5 * (lo + hi);
+        restart();
+        rk4(p, mid, sys);
+        (sys.changed() ? hi : lo) = mid;
+      }
+      restart();
+      rk4(p, hi, sys); // just past the event, the old set continued across it
+      remaining -= hi;
+      if (remaining <= 1e-13 * dt)
+        break;
+    }
+    sys.unfreeze();
+    sys(); // accelerations of the touching set at the new state, for the next step and observers
+  }
+};
+
 } // namespace vdem

@@ -113,7 +113,7 @@ def main():
     # Work-precision and error against step.
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(12, 4.5))
     orders = {}
-    for integ in ["symplectic_euler", "velocity_verlet", "adams_bashforth_mfix"]:
+    for integ in ["symplectic_euler", "velocity_verlet", "adams_bashforth_mfix", "event_rk4"]:
         pts = [r for r in study if r["integrator"] == integ]
         err = [float(r["max_relative_error"]) for r in pts]
         a1.loglog(err, [float(r["wall_seconds_median"]) for r in pts], "o-", ms=3, label=integ)
@@ -141,6 +141,12 @@ def main():
 
 
 def write_report(worst_default, worst_mfix, peaks, orders, study):
+    vv = [r for r in study if r["integrator"] == "velocity_verlet"]
+    ev = [r for r in study if r["integrator"] == "event_rk4"]
+    vv_fine = min(vv, key=lambda r: float(r["fraction_of_collision_time"]))
+    vv_wall = float(vv_fine["wall_seconds_median"])
+    ev_near = min(ev, key=lambda r: abs(math.log(float(r["wall_seconds_median"]) / vv_wall)))
+    vv_ratio = float(vv_fine["max_relative_error"]) / float(ev_near["max_relative_error"])
     fastest = {}
     for r in study:
         if float(r["max_relative_error"]) <= 1e-3:
@@ -180,13 +186,17 @@ the same numbers.
 
 ![work-precision](images/dem02_work_precision.png)
 
-Every classic scheme is first order across a contact (observed orders:
-{", ".join(f"{k} {v:.2f}" for k, v in orders.items())}; asserted by the `DEM02.order.*` tests),
-because the dashpot force switches on with a jump that none of them locates inside its step
-(references.md section 3). At equal error their costs are close; the cheapest run reaching
-0.1 % took {", ".join(f"{k} {v * 1e3:.1f} ms" for k, v in sorted(fastest.items()))}. An
-integrator that locates contact onset and end inside the step, and is of higher order during
-contact, is the way to error falling faster than first order; it is not built yet.
+Observed orders (asserted by the `DEM02.order.*` tests):
+{", ".join(f"{k} {v:.2f}" for k, v in orders.items())}. Every classic scheme is first order
+across a contact, because the dashpot force switches on with a jump that none of them locates
+inside its step (references.md section 3). `event_rk4` locates each contact's start and end
+inside the step (bisection on the substep, to 1e-13 of the step), integrates the frozen,
+smooth contact with RK4 and free flight exactly, and keeps fourth order until round-off.
+At equal wall time its error is {vv_ratio:.3g} times smaller than velocity Verlet's (the finest
+velocity Verlet run, {vv_wall * 1e3:.1f} ms, against the event_rk4 run of nearest wall time).
+It costs about four force evaluations a step and some 45 RK4 substeps per contact event, so
+per step it is the dearest; per accuracy it is by far the cheapest. The cheapest run reaching
+0.1 % took {", ".join(f"{k} {v * 1e3:.2f} ms" for k, v in sorted(fastest.items()))}.
 """
     open(os.path.join(ROOT, "doc", "verification-report.md"), "w").write(text)
 

@@ -39,10 +39,12 @@ study:
   min_fraction: 5.0e-4
   count: 30
   fit_below: 0.02           # fit the order where the error is asymptotic
-  expected_order: {symplectic_euler: 1.0, velocity_verlet: 1.0, adams_bashforth_mfix: 1.0}
+  expected_order: {symplectic_euler: 1.0, velocity_verlet: 1.0, adams_bashforth_mfix: 1.0,
+                   event_rk4: 4.0}
   order_tolerance: 0.3
   why: >-
     The force switches on with a jump (the dashpot term at the first instant of overlap), and none
     of these schemes locates the onset inside its step, so each loses a first-order amount at
     every impact whatever its order on smooth problems (references.md section 3; Tuley et al.
-    2010).
+    2010). event_rk4 locates each contact's start and end inside the step and integrates the
+    frozen, smooth contact with RK4, so it keeps RK4's fourth order (free flight is exact).

@@ -51,7 +51,8 @@ BENCHMARK(BM_Dem02Step)
     ->ArgName("integrator")
     ->Arg(static_cast<int>(vdem::IntegratorKind::SymplecticEuler))
     ->Arg(static_cast<int>(vdem::IntegratorKind::VelocityVerlet))
-    ->Arg(static_cast<int>(vdem::IntegratorKind::AdamsBashforthMfix));
+    ->Arg(static_cast<int>(vdem::IntegratorKind::AdamsBashforthMfix))
+    ->Arg(static_cast<int>(vdem::IntegratorKind::EventRk4));
 BENCHMARK(BM_Dem02PlusDistantParticleStep)
     ->ArgName("integrator")
     ->Arg(static_cast<int>(vdem::IntegratorKind::VelocityVerlet));

@@ -112,7 +112,7 @@ def main():
     costs = step_cost(a.vdem)
     if costs:
         print("\nDEM02 step cost (bench/bench_step.cpp; integrator 0 symplectic Euler, 1 velocity Verlet, "
-              "2 MFIX Adams-Bashforth):")
+              "2 MFIX Adams-Bashforth, 3 event_rk4):")
         for name, ns in costs:
             print(f"  {name:<45} {ns:8.1f} ns/step")
     best = {(r["code"], r["threads"]): r for r in rows

@@ -52,6 +52,10 @@ public:
   // does, so forces are smooth in the state; changed() says whether the set of touching contacts
   // at the current state differs from the frozen one (a contact began or ended).
   void freeze(const Particles& p) {
+    // The lists are brought up to date here, since no frozen evaluation touches them.
+    if constexpr (Search::has_pairs)
+      if (search_.update(p))
+        rebuild_wall_candidates(p, search_.skin());
     touching(p, wall_active_, pair_active_);
     frozen_ = true;
   }

@@ -67,11 +67,11 @@ struct AdamsBashforthMfix {
 // substep is taken to just past it, and the next one starts with the new set. Free flight
 // under gravity is integrated exactly. Works for any number of particles and any law: the
 // events are found from the contacts themselves (for pairs this needs a neighbour list with a
-// skin, which compose gives it). Four force evaluations per step, about 45 RK4 substeps per
-// event.
+// skin, which compose gives it). Four force evaluations per step without an event, about 45
+// RK4 substeps per event.
 struct EventRk4 {
   static constexpr const char* name = "event_rk4";
-  std::vector<Vec3> x0, v0, kx, kv, ax, av;
+  std::vector<Vec3> x0, v0, a0, kx, kv, ax, av; // kept between steps: no allocation per step
 
   template <class System> void rk4(Particles& p, double h, System& sys) {
     const std::size_t n = p.size();
@@ -103,20 +103,27 @@ struct EventRk4 {
 
   template <class System> void step(Particles& p, double dt, System&& sys) {
     double remaining = dt;
+    bool first = true, settled = false;
     while (remaining > 0.0) {
       sys.freeze();
-      sys(); // accelerations of the frozen set at the start state
+      // On entry the accelerations are those of the touching set, which is the frozen one; after
+      // an event they are the old set's and must be taken again.
+      if (!first)
+        sys();
+      first = false;
       x0 = p.position;
       v0 = p.velocity;
-      const std::vector<Vec3> a0 = p.acceleration;
+      a0 = p.acceleration;
       const auto restart = [&] {
         p.position = x0;
         p.velocity = v0;
         p.acceleration = a0;
       };
       rk4(p, remaining, sys);
-      if (!sys.changed())
+      if (!sys.changed()) {
+        settled = true; // the frozen set is the touching set at the end: accelerations agree
         break;
+      }
       double lo = 0.0, hi = remaining;
       while (hi - lo > 1e-13 * dt) {
         const double mid = 0.5 * (lo + hi);
@@ -131,7 +138,8 @@ struct EventRk4 {
         break;
     }
     sys.unfreeze();
-    sys(); // accelerations of the touching set at the new state, for the next step and observers
+    if (!settled)
+      sys(); // accelerations of the touching set at the new state
   }
 };
 

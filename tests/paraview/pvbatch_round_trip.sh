@@ -11,11 +11,13 @@ done
 rm -rf "$work" && mkdir -p "$work"
 "$vdem" run "$src/data/scenes/dem02.yaml" --output-dir "$work/out"
 render() {
-  xvfb-run -a pvbatch "$src/tools/paraview/render.py" "$work/out" --time 0.5 \
+  # -a searches for a free display from -n: start each try at a random one, since two xvfb-run
+  # -a started together (another test run, CI beside a session) both pick :99.
+  xvfb-run -a -n $((100 + RANDOM % 800)) pvbatch "$src/tools/paraview/render.py" "$work/out" --time 0.5 \
     --png "$work/frame.png" --positions-json "$work/positions.json"
 }
-# Xvfb can fail to start when another X server grabs the same display number at that moment:
-# one retry, with what the first try printed.
+# Xvfb can still lose a race for its display ("bad X server connection"): one retry, with what
+# the first try printed.
 render > "$work/render.log" 2>&1 || { cat "$work/render.log"; echo "retrying once"; render; }
 # Debian's python3, which has python3-matplotlib (a pyenv python3 earlier on PATH may not).
 /usr/bin/python3 "$src/tests/paraview/check_render.py" "$work/out/trajectory.csv" "$work/positions.json" \

@@ -104,6 +104,18 @@ struct Scene {
   Outputs outputs;
 };
 
+// The floor: the first wall whose inward normal points against gravity; null without gravity or
+// without such a wall.
+inline const PlaneWall* floor_wall(const Scene& s) {
+  const double g = s.gravity.norm();
+  if (!(g > 0.0))
+    return nullptr;
+  for (const PlaneWall& w : s.walls)
+    if (w.normal.dot(s.gravity / g) < -0.999)
+      return &w;
+  return nullptr;
+}
+
 const char* to_string(IntegratorKind k);
 std::optional<IntegratorKind> integrator_from_string(const std::string& name);
 std::vector<std::string> integrator_names();

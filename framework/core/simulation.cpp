@@ -67,11 +67,7 @@ EngineLimits make_limits(const Scene& scene, const Particles& p, const std::pair
   }
   const double g = scene.gravity.norm();
   if (g > 0.0) {
-    const Vec3 down = scene.gravity / g;
-    const PlaneWall* floor = nullptr;
-    for (const PlaneWall& w : scene.walls)
-      if (w.normal.dot(down) < -0.999)
-        floor = &w;
+    const PlaneWall* floor = floor_wall(scene);
     if (!floor)
       return limits;
     for (std::size_t i = 0; i < p.size(); ++i)

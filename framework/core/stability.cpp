@@ -131,11 +131,7 @@ std::string StepAssessment::describe(const Scene& s) const {
 double max_travel_per_step(const Scene& s) {
   const double dt = resolve_time_step(s);
   const double g = s.gravity.norm();
-  const PlaneWall* floor = nullptr;
-  if (g > 0.0)
-    for (const PlaneWall& w : s.walls)
-      if (w.normal.dot(s.gravity / g) < -0.999)
-        floor = &w;
+  const PlaneWall* floor = floor_wall(s);
   double worst = 0.0;
   for (const ParticleSpec& ps : s.particles) {
     const double fall =

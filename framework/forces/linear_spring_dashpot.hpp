@@ -43,9 +43,6 @@ struct LinearSpringDashpot {
                int /*b*/) const {
     return force(delta, delta_rate, m_eff);
   }
-
-  // Natural angular frequency sqrt(k/m*), the quantity stability limits are stated in.
-  double omega0(double m_eff) const { return std::sqrt(k_n / m_eff); }
 };
 
 } // namespace vdem

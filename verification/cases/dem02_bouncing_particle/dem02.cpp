@@ -342,10 +342,8 @@ private:
   }
 
   const PlaneWall& floor_of(const Scene& s) const {
-    const Vec3 down = s.gravity.normalized();
-    for (const PlaneWall& w : s.walls)
-      if (w.normal.dot(down) < -0.999)
-        return w;
+    if (const PlaneWall* w = floor_wall(s))
+      return *w;
     throw InputError(s.source, "walls", "DEM02 needs a floor: a wall whose normal points up");
   }
 

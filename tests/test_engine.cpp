@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <string>
+#include <vector>
 
 using namespace vdem;
 
@@ -174,4 +176,76 @@ TEST(EventRk4, PairCollisionRestitutionAtACoarseStep) {
         EXPECT_NEAR(e_exact, 0.7, 1e-12);
       },
       sim);
+}
+
+namespace {
+// Three spheres in a box, each in its own lane 1 m wide (|v_y| <= 0.3 m/s), so they never meet
+// each other, but they hit the floor and the walls.
+const char* kApart = R"(gravity: [0, 0, -9.81]
+materials: [{name: m, density: 2600}]
+contact: {k_n: 5.0e5, e_n: 0.8}
+walls: [{box: {min: [0, 0, 0], max: [3, 3, 1]}}]
+particles:
+  - {position: [0.5, 0.5, 0.5], velocity: [-2.0, -0.3, 0], radius: 0.1, material: m}
+  - {position: [1.5, 1.5, 0.3], velocity: [1.5, 0.0, 1.0], radius: 0.12, material: m}
+  - {position: [2.5, 2.5, 0.7], velocity: [2.5, 0.2, -1.0], radius: 0.08, material: m}
+integrator: velocity_verlet
+time_step: {value: 1.0e-4}  # a value: a fraction would also count the pair contacts
+end_time: 1.0
+)";
+} // namespace
+
+TEST(FusedPass, SameNumbersAsTheStagedLoopForEveryStagedIntegrator) {
+  // Without pair contacts the engine takes each step particle by particle, skipping the walls
+  // of a particle that cannot reach them; with a neighbour search it runs the integrator's
+  // stages over all particles and tests wall candidates. Same operations in the same order,
+  // so the trajectories must agree to the last bit.
+  for (IntegratorKind k : {IntegratorKind::SymplecticEuler, IntegratorKind::VelocityVerlet,
+                           IntegratorKind::AdamsBashforthMfix}) {
+    SCOPED_TRACE(static_cast<int>(k));
+    std::vector<Particles> end;
+    long wall_contacts = 0;
+    for (NeighborMethod m : {NeighborMethod::None, NeighborMethod::VerletList}) {
+      Scene s = parse_scene(kApart, "apart");
+      s.integrator = k;
+      s.neighbor_search.method = m;
+      Simulation sim = compose(s);
+      std::visit(
+          [&](auto& e) {
+            using Forces = typename std::decay_t<decltype(e)>::forces_type;
+            EXPECT_EQ(Forces::per_particle, m == NeighborMethod::None);
+            e.run(1.0, [&](const auto& en) {
+              for (int c : en.particles().contacts)
+                wall_contacts += c;
+              return true;
+            });
+          },
+          sim);
+      end.push_back(std::visit([](const auto& e) { return e.particles(); }, sim));
+    }
+    EXPECT_GT(wall_contacts, 1000) << "the particles must hit walls for this to test anything";
+    for (std::size_t i = 0; i < end[0].size(); ++i) {
+      EXPECT_EQ(end[0].position[i], end[1].position[i]) << "particle " << i;
+      EXPECT_EQ(end[0].velocity[i], end[1].velocity[i]) << "particle " << i;
+      EXPECT_EQ(end[0].acceleration[i], end[1].acceleration[i]);
+    }
+  }
+}
+
+TEST(Instability, NonFiniteVelocityStopsTheRunOnEitherPath) {
+  for (NeighborMethod m : {NeighborMethod::None, NeighborMethod::VerletList}) {
+    Scene s = parse_scene(kApart, "apart");
+    s.neighbor_search.method = m;
+    s.particles[1].velocity.y() = std::numeric_limits<double>::quiet_NaN(); // a bad state
+    Simulation sim = compose(s);
+    try {
+      std::visit([](auto& e) { e.run(1.0); }, sim);
+      FAIL() << "no instability reported";
+    } catch (const InstabilityError& e) {
+      EXPECT_NE(std::string(e.what()).find("particle 1 has a non-finite position or velocity"),
+                std::string::npos)
+          << e.what();
+      EXPECT_NE(std::string(e.what()).find("step 1,"), std::string::npos) << e.what();
+    }
+  }
 }

@@ -14,6 +14,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace vdem {
 
@@ -39,6 +40,10 @@ public:
 
   Engine(Particles particles, Forces forces, double dt, EngineLimits limits)
       : p_(std::move(particles)), forces_(std::move(forces)), dt_(dt), limits_(limits) {
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+      const double v_max = limits_.max_travel_per_step * p_.radius[i] / dt_;
+      max_speed2_.push_back(v_max * v_max);
+    }
     forces_.evaluate(p_);
   }
 
@@ -50,9 +55,15 @@ public:
 #endif
     const long last = static_cast<long>(std::llround((t_end - t0_) / dt_));
     while (steps_ < last) {
-      integrator_.step(p_, dt_, System{this});
-      ++steps_;
-      check_health();
+      if constexpr (kFused) {
+        const Health h = fused_step();
+        ++steps_;
+        judge(h);
+      } else {
+        integrator_.step(p_, dt_, System{this});
+        ++steps_;
+        check_health();
+      }
       if (!observer(static_cast<const Engine&>(*this)))
         break;
     }
@@ -104,35 +115,100 @@ private:
     bool changed() const { return e->forces_.changed(e->p_); }
   };
 
-  // One pass: a NaN or infinity anywhere in the state makes the kinetic energy non-finite.
-  void check_health() const {
-    double ke = 0.0, position_sum = 0.0, travel2 = 0.0; // travel: (|v| dt / r)^2
+  // A scene without pair contacts with a staged integrator takes each step particle by
+  // particle: both stages, the particle's forces and its health terms in one pass, with the
+  // particle's state in registers. Same numbers as integrator_.step (see integrators.hpp).
+  static constexpr bool kFused = Integrator::staged && Forces::per_particle;
+
+  // What the health checks add up over particles. A NaN or infinity in any velocity makes ke2
+  // non-finite. Positions are not summed: every integrator moves them with finite velocities
+  // (bounded by the travel test), so a position turns non-finite only in a step whose velocities
+  // do too, and the initial ones are checked by the scene reader. The travel test compares
+  // |v|^2 with a bound per particle fixed at the start (no division).
+  struct Health {
+    double ke2 = 0.0; // twice the kinetic energy, J
+    bool too_fast = false;
+  };
+
+  Health fused_step() {
+    integrator_.prepare(p_);
+    forces_.begin_particle_pass(p_);
     const std::size_t n = p_.size();
-    const double dt2 = dt_ * dt_;
+    Vec3* const x = p_.position.data();
+    Vec3* const v = p_.velocity.data();
+    Vec3* const a = p_.acceleration.data();
+    const double* const m = p_.mass.data();
+    const double* const v2_max = max_speed2_.data();
+    const auto one = [&](std::size_t i, double& ke2, bool& too_fast, double& deepest) {
+      Vec3 xi = x[i], vi = v[i];
+      integrator_.pre_force(i, xi, vi, a[i], dt_);
+      const Vec3 ai = forces_.particle_acceleration(p_, i, xi, vi, deepest);
+      integrator_.post_force(vi, ai, dt_);
+      x[i] = xi;
+      v[i] = vi;
+      a[i] = ai;
+      const double v2 = vi.squaredNorm();
+      ke2 += m[i] * v2;
+      too_fast = too_fast || v2 > v2_max[i];
+    };
+    Health h;
+    double deepest = 0.0;
     if (n >= kParallelMinParticles) {
-#pragma omp parallel for schedule(static) reduction(+ : ke, position_sum) reduction(max : travel2)
-      for (std::size_t i = 0; i < n; ++i) {
-        const double v2 = p_.velocity[i].squaredNorm();
-        ke += p_.mass[i] * v2;
-        position_sum += p_.position[i].sum();
-        travel2 = std::max(travel2, v2 * dt2 / (p_.radius[i] * p_.radius[i]));
-      }
+      double ke2 = 0.0;
+      bool too_fast = false;
+#pragma omp parallel for schedule(static) reduction(+ : ke2) reduction(|| : too_fast)           \
+    reduction(max : deepest)
+      for (std::size_t i = 0; i < n; ++i)
+        one(i, ke2, too_fast, deepest);
+      h = {ke2, too_fast};
     } else {
-      for (std::size_t i = 0; i < n; ++i) {
-        const double v2 = p_.velocity[i].squaredNorm();
-        ke += p_.mass[i] * v2;
-        position_sum += p_.position[i].sum();
-        travel2 = std::max(travel2, v2 * dt2 / (p_.radius[i] * p_.radius[i]));
-      }
+      for (std::size_t i = 0; i < n; ++i)
+        one(i, h.ke2, h.too_fast, deepest);
     }
-    ke *= 0.5;
-    if (!std::isfinite(ke) || !std::isfinite(position_sum))
+    forces_.end_particle_pass(deepest);
+    ++evaluations_;
+    return h;
+  }
+
+  void check_health() const {
+    double ke2 = 0.0;
+    bool too_fast = false;
+    const std::size_t n = p_.size();
+    const Vec3* const v = p_.velocity.data();
+    const double* const m = p_.mass.data();
+    const double* const v2_max = max_speed2_.data();
+    const auto one = [&](std::size_t i, double& ke2_, bool& fast) {
+      const double v2 = v[i].squaredNorm();
+      ke2_ += m[i] * v2;
+      fast = fast || v2 > v2_max[i];
+    };
+    if (n >= kParallelMinParticles) {
+#pragma omp parallel for schedule(static) reduction(+ : ke2) reduction(|| : too_fast)
+      for (std::size_t i = 0; i < n; ++i)
+        one(i, ke2, too_fast);
+    } else {
+      for (std::size_t i = 0; i < n; ++i)
+        one(i, ke2, too_fast);
+    }
+    judge({ke2, too_fast});
+  }
+
+  // One branch on the healthy path (NaN fails every comparison); the slow path says which check
+  // failed.
+  void judge(const Health& h) const {
+    constexpr double kMax = std::numeric_limits<double>::max();
+    const double ke = 0.5 * h.ke2;
+    const bool healthy = (ke <= std::min(limits_.max_kinetic_energy, kMax)) & !h.too_fast &
+                         (forces_.deepest_wall_overlap_ratio() < 1.0);
+    if (!healthy) [[unlikely]]
+      diagnose(h);
+  }
+  [[gnu::noinline]] void diagnose(const Health& h) const {
+    const double ke = 0.5 * h.ke2;
+    if (!std::isfinite(ke))
       fail(first_non_finite(), true);
-    if (travel2 > limits_.max_travel_per_step * limits_.max_travel_per_step)
-      fail(fmt::format("a particle moves {:.3g} radii in one step (more than {}): fast impact, the "
-                       "step must be below {:.4g} s for that speed",
-                       std::sqrt(travel2), limits_.max_travel_per_step,
-                       dt_ * limits_.max_travel_per_step / std::sqrt(travel2)));
+    if (h.too_fast)
+      fail_too_fast();
     if (forces_.deepest_wall_overlap_ratio() >= 1.0)
       fail("a particle centre has crossed a wall (overlap >= radius): the step is too large for "
            "the contact stiffness or the impact speed");
@@ -140,6 +216,15 @@ private:
       fail(fmt::format("kinetic energy {:.6g} J exceeds the bound {:.6g} J (energy blow-up)", ke,
                        limits_.max_kinetic_energy),
            true);
+  }
+  [[noreturn]] void fail_too_fast() const {
+    double travel = 0.0; // the largest |v| dt / r
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      travel = std::max(travel, p_.velocity[i].norm() * dt_ / p_.radius[i]);
+    fail(fmt::format("a particle moves {:.3g} radii in one step (more than {}): fast impact, the "
+                     "step must be below {:.4g} s for that speed",
+                     travel, limits_.max_travel_per_step,
+                     dt_ * limits_.max_travel_per_step / travel));
   }
   std::string first_non_finite() const {
     for (std::size_t i = 0; i < p_.size(); ++i)
@@ -162,6 +247,7 @@ private:
   long steps_ = 0;
   long evaluations_ = 0;
   EngineLimits limits_;
+  std::vector<double> max_speed2_; // (max_travel_per_step r / dt)^2 per particle, (m/s)^2
 };
 
 } // namespace vdem

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #ifdef _OPENMP
@@ -22,29 +23,39 @@ public:
   ContactForces(Law pair_law, Law wall_law, std::vector<PlaneWall> walls, Vec3 gravity,
                 Search search = {}, int threads = 1)
       : pair_law_(std::move(pair_law)), wall_law_(std::move(wall_law)), walls_(std::move(walls)),
-        gravity_(gravity), search_(std::move(search)), threads_(threads < 1 ? 1 : threads) {}
+        planes_(planes_of(walls_)), gravity_(gravity), search_(std::move(search)),
+        threads_(threads < 1 ? 1 : threads) {
+    for (const Plane& w : planes_)
+      max_abs_offset_ = std::max(max_abs_offset_, std::abs(w.offset));
+  }
 
   // Sets p.force (contacts only), p.acceleration (force / m + g) and p.contacts.
   void evaluate(Particles& p) {
     const std::size_t n = p.size();
-    for_each_index(n, [&](std::size_t i) {
-      p.force[i].setZero();
-      p.contacts[i] = 0;
-    });
     deepest_wall_overlap_ratio_ = 0.0;
     if constexpr (Search::has_pairs) {
+      for_each_index(n, [&](std::size_t i) {
+        p.force[i].setZero();
+        p.contacts[i] = 0;
+      });
       if (!frozen_ && search_.update(p))
         rebuild_wall_candidates(p, search_.skin());
       for (std::size_t k = 0; k < wall_candidates_.size(); ++k)
-        wall_contact(p, wall_candidates_[k].particle, walls_[wall_candidates_[k].wall], k);
+        wall_contact(p, wall_candidates_[k].particle, planes_[wall_candidates_[k].wall], k);
       pair_contacts(p);
+      for_each_index(
+          n, [&](std::size_t i) { p.acceleration[i] = p.force[i] * p.inv_mass[i] + gravity_; });
+    } else if (frozen_) {
+      for (std::size_t i = 0; i < n; ++i) {
+        p.force[i].setZero();
+        p.contacts[i] = 0;
+        for (std::size_t w = 0; w < planes_.size(); ++w)
+          wall_contact(p, i, planes_[w], i * planes_.size() + w);
+        p.acceleration[i] = p.force[i] * p.inv_mass[i] + gravity_;
+      }
     } else {
-      for (std::size_t i = 0; i < n; ++i)
-        for (std::size_t w = 0; w < walls_.size(); ++w)
-          wall_contact(p, i, walls_[w], i * walls_.size() + w);
+      walls_only(p);
     }
-    for_each_index(
-        n, [&](std::size_t i) { p.acceleration[i] = p.force[i] * p.inv_mass[i] + gravity_; });
   }
 
   // For event-locating integrators: freeze() fixes which contacts act, those touching now. While
@@ -65,6 +76,62 @@ public:
     return wall_now_ != wall_active_ || pair_now_ != pair_active_;
   }
 
+  // Without pair contacts each particle's forces depend on its own state only, so a step can
+  // be taken particle by particle (Engine's fused pass): begin_particle_pass, then
+  // particle_acceleration for each particle in any order, then end_particle_pass.
+  static constexpr bool per_particle = !Search::has_pairs;
+  void begin_particle_pass(const Particles& p) {
+    if (clearance2_.size() != p.size()) {
+      clearance2_.assign(p.size(), -1.0); // measure on first use
+      measured_at_.assign(p.size(), Vec3::Zero());
+    }
+  }
+  // The acceleration of particle i at state (x, v), its walls' forces and contact count
+  // written to p.force[i], p.contacts[i]; deepest is raised to its largest overlap / radius.
+  // A particle that has moved less than its clearance (its smallest gap to any wall when last
+  // measured, less a rounding margin) since that measurement cannot touch a wall: its walls are
+  // skipped, and its force is exactly what the full loop would give (zero). A unit normal means
+  // a signed distance changes by at most the distance moved.
+  Vec3 particle_acceleration(Particles& p, std::size_t i, const Vec3& x, const Vec3& v,
+                             double& deepest) {
+    if ((x - measured_at_[i]).squaredNorm() < clearance2_[i]) [[likely]] {
+      p.force[i].setZero();
+      p.contacts[i] = 0;
+      return gravity_;
+    }
+    return wall_pass(p, i, x, v, deepest);
+  }
+  void end_particle_pass(double deepest) { deepest_wall_overlap_ratio_ = deepest; }
+
+private:
+  // Every wall against particle i, and a new clearance; kept out of line so that the skip test
+  // above inlines into the step.
+  [[gnu::noinline]] Vec3 wall_pass(Particles& p, std::size_t i, const Vec3& x, const Vec3& v,
+                                   double& deepest) {
+    const double r = p.radius[i];
+    Vec3 f = Vec3::Zero();
+    int contacts = 0;
+    double gap = std::numeric_limits<double>::infinity();
+    for (const Plane& w : planes_) {
+      const double delta = overlap(w, x, r);
+      gap = std::min(gap, -delta);
+      if (delta > 0.0) {
+        const double rate = -w.normal.dot(v);
+        f += wall_law_.force(delta, rate, p.mass[i], r, p.material[i], 0) * w.normal;
+        ++contacts;
+        deepest = std::max(deepest, delta / r);
+      }
+    }
+    // The overlap formula's rounding is below 1e-15 of the magnitudes in it.
+    const double clearance = gap - 1e-12 * (r + max_abs_offset_ + x.cwiseAbs().sum());
+    measured_at_[i] = x;
+    clearance2_[i] = clearance > 0.0 ? clearance * clearance : -1.0;
+    p.force[i] = f;
+    p.contacts[i] = contacts;
+    return f * p.inv_mass[i] + gravity_;
+  }
+
+public:
   // Largest wall overlap / radius at the last evaluation; >= 1 means a centre crossed a wall.
   double deepest_wall_overlap_ratio() const { return deepest_wall_overlap_ratio_; }
   const std::vector<PlaneWall>& walls() const { return walls_; }
@@ -75,6 +142,31 @@ public:
   int threads() const { return threads_; }
 
 private:
+  // A wall as the loops use it: 32 bytes, signed distance = normal . x - offset.
+  struct Plane {
+    Vec3 normal;
+    double offset;
+  };
+  // The one formula for a wall overlap, so every test of a contact agrees to the last bit.
+  static double overlap(const Plane& w, const Vec3& x, double r) {
+    return r + w.offset - w.normal.dot(x);
+  }
+  static std::vector<Plane> planes_of(const std::vector<PlaneWall>& walls) {
+    std::vector<Plane> planes;
+    for (const PlaneWall& w : walls)
+      planes.push_back({w.normal, w.normal.dot(w.point)});
+    return planes;
+  }
+
+  // No pair contacts: one pass per particle over the walls, which also sets the acceleration.
+  void walls_only(Particles& p) {
+    begin_particle_pass(p);
+    double deepest = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      p.acceleration[i] = particle_acceleration(p, i, p.position[i], p.velocity[i], deepest);
+    end_particle_pass(deepest);
+  }
+
   struct WallCandidate {
     std::uint32_t particle, wall;
   };
@@ -86,7 +178,8 @@ private:
     pairs.clear();
     if constexpr (Search::has_pairs) {
       for (const WallCandidate& c : wall_candidates_)
-        walls.push_back(walls_[c.wall].overlap(p.position[c.particle], p.radius[c.particle]) > 0.0);
+        walls.push_back(overlap(planes_[c.wall], p.position[c.particle], p.radius[c.particle]) >
+                        0.0);
       const HalfList& list = search_.pairs();
       for (std::size_t i = 0; i + 1 < list.offsets.size(); ++i)
         for (std::uint32_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
@@ -96,8 +189,8 @@ private:
         }
     } else {
       for (std::size_t i = 0; i < p.size(); ++i)
-        for (const PlaneWall& w : walls_)
-          walls.push_back(w.overlap(p.position[i], p.radius[i]) > 0.0);
+        for (const Plane& w : planes_)
+          walls.push_back(overlap(w, p.position[i], p.radius[i]) > 0.0);
     }
   }
 
@@ -106,9 +199,9 @@ private:
     return Law::continues_below_zero ? delta : std::max(delta, 0.0);
   }
 
-  void wall_contact(Particles& p, std::size_t i, const PlaneWall& w, std::size_t index) {
+  void wall_contact(Particles& p, std::size_t i, const Plane& w, std::size_t index) {
     const double r = p.radius[i];
-    double delta = w.overlap(p.position[i], r);
+    double delta = overlap(w, p.position[i], r);
     if (frozen_) {
       if (!wall_active_[index])
         return;
@@ -127,7 +220,7 @@ private:
     wall_candidates_.clear();
     for (std::size_t i = 0; i < p.size(); ++i)
       for (std::size_t k = 0; k < walls_.size(); ++k)
-        if (walls_[k].overlap(p.position[i], p.radius[i]) > -skin)
+        if (overlap(planes_[k], p.position[i], p.radius[i]) > -skin)
           wall_candidates_.push_back(
               {static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(k)});
   }
@@ -204,6 +297,10 @@ private:
   Law pair_law_;
   Law wall_law_;
   std::vector<PlaneWall> walls_;
+  std::vector<Plane> planes_; // walls_, compact
+  double max_abs_offset_ = 0.0;
+  std::vector<Vec3> measured_at_;  // particle_acceleration: where each clearance was measured
+  std::vector<double> clearance2_; // and its square, m^2 (negative: measure at the next step)
   Vec3 gravity_;
   Search search_;
   int threads_;

@@ -10,18 +10,36 @@
 
 namespace vdem {
 
-// Particle loops go through for_each_index (core/parallel.hpp): on the engine's threads for many
-// particles, in the same static blocks as the contact loop, so each core keeps its particles.
+// The three classic schemes are written once, as two stages per particle around the force
+// evaluation: pre_force (kicks and drift from the accelerations at the start of the step) and
+// post_force (what needs the new accelerations). step() runs them over all particles, with the
+// force evaluation between; a scene without pair contacts runs them particle by particle in one
+// fused pass instead (Engine), which gives the same numbers since each particle's forces then
+// depend only on its own state. Particle loops go through for_each_index (core/parallel.hpp):
+// on the engine's threads for many particles, in the same static blocks as the contact loop.
+template <class Staged, class Evaluate>
+void staged_step(Staged& integ, Particles& p, double dt, Evaluate&& evaluate) {
+  integ.prepare(p);
+  for_each_index(p.size(), [&](std::size_t i) {
+    integ.pre_force(i, p.position[i], p.velocity[i], p.acceleration[i], dt);
+  });
+  evaluate();
+  for_each_index(p.size(),
+                 [&](std::size_t i) { integ.post_force(p.velocity[i], p.acceleration[i], dt); });
+}
 
 // Semi-implicit (symplectic) Euler, MFIX EULER: v += dt a(n); x += dt v(n+1).
 struct SymplecticEuler {
   static constexpr const char* name = "symplectic_euler";
+  static constexpr bool staged = true;
+  void prepare(const Particles&) {}
+  void pre_force(std::size_t, Vec3& x, Vec3& v, const Vec3& a, double dt) const {
+    v += dt * a;
+    x += dt * v;
+  }
+  void post_force(Vec3&, const Vec3&, double) const {}
   template <class Evaluate> void step(Particles& p, double dt, Evaluate&& evaluate) {
-    for_each_index(p.size(), [&](std::size_t i) {
-      p.velocity[i] += dt * p.acceleration[i];
-      p.position[i] += dt * p.velocity[i];
-    });
-    evaluate();
+    staged_step(*this, p, dt, evaluate);
   }
 };
 
@@ -29,14 +47,15 @@ struct SymplecticEuler {
 // forces see the half-step velocity, as in those codes, so the dashpot is first order in dt.
 struct VelocityVerlet {
   static constexpr const char* name = "velocity_verlet";
+  static constexpr bool staged = true;
+  void prepare(const Particles&) {}
+  void pre_force(std::size_t, Vec3& x, Vec3& v, const Vec3& a, double dt) const {
+    v += 0.5 * dt * a;
+    x += dt * v;
+  }
+  void post_force(Vec3& v, const Vec3& a, double dt) const { v += 0.5 * dt * a; }
   template <class Evaluate> void step(Particles& p, double dt, Evaluate&& evaluate) {
-    const double h = 0.5 * dt;
-    for_each_index(p.size(), [&](std::size_t i) {
-      p.velocity[i] += h * p.acceleration[i];
-      p.position[i] += dt * p.velocity[i];
-    });
-    evaluate();
-    for_each_index(p.size(), [&](std::size_t i) { p.velocity[i] += h * p.acceleration[i]; });
+    staged_step(*this, p, dt, evaluate);
   }
 };
 
@@ -44,19 +63,23 @@ struct VelocityVerlet {
 // v(n+1)); on the first step a(n-1) = a(n). Keeps a(n-1) as its own state.
 struct AdamsBashforthMfix {
   static constexpr const char* name = "adams_bashforth_mfix";
+  static constexpr bool staged = true;
   std::vector<Vec3> previous_acceleration;
 
-  template <class Evaluate> void step(Particles& p, double dt, Evaluate&& evaluate) {
+  void prepare(const Particles& p) {
     if (previous_acceleration.size() != p.size())
       previous_acceleration = p.acceleration; // first step: a(n-1) = a(n)
+  }
+  void pre_force(std::size_t i, Vec3& x, Vec3& v, const Vec3& a, double dt) {
     const double h = 0.5 * dt;
-    for_each_index(p.size(), [&](std::size_t i) {
-      const Vec3 v_old = p.velocity[i];
-      p.velocity[i] += h * (3.0 * p.acceleration[i] - previous_acceleration[i]);
-      p.position[i] += h * (v_old + p.velocity[i]);
-      previous_acceleration[i] = p.acceleration[i];
-    });
-    evaluate();
+    const Vec3 v_old = v;
+    v += h * (3.0 * a - previous_acceleration[i]);
+    x += h * (v_old + v);
+    previous_acceleration[i] = a;
+  }
+  void post_force(Vec3&, const Vec3&, double) const {}
+  template <class Evaluate> void step(Particles& p, double dt, Evaluate&& evaluate) {
+    staged_step(*this, p, dt, evaluate);
   }
 };
 
@@ -71,6 +94,7 @@ struct AdamsBashforthMfix {
 // RK4 substeps per event.
 struct EventRk4 {
   static constexpr const char* name = "event_rk4";
+  static constexpr bool staged = false;
   std::vector<Vec3> x0, v0, a0, kx, kv, ax, av; // kept between steps: no allocation per step
 
   template <class System> void rk4(Particles& p, double h, System& sys) {

@@ -146,7 +146,9 @@ int bench_scene(const std::string& file, long settle, long steps,
     for (int t : threads) {
       Scene s = start;
       s.threads = t;
-      if (name == "all_pairs")
+      if (name == "none") // no pair contacts: what a one-particle scene gets whatever it asks
+        s.neighbor_search.method = NeighborMethod::None;
+      else if (name == "all_pairs")
         s.neighbor_search.method = NeighborMethod::AllPairs;
       else if (name == "cell_list")
         s.neighbor_search.method = NeighborMethod::CellList;
@@ -289,7 +291,10 @@ int main(int argc, char** argv) {
   bench->add_option("--steps", bench_steps, "timed steps per configuration");
   bench->add_option("--all-pairs-steps", all_pairs_steps,
                     "timed steps for all_pairs (it is O(N^2))");
-  bench->add_option("--search", searches, "searches to time")->delimiter(',');
+  bench
+      ->add_option("--search", searches,
+                   "searches to time: verlet_list, cell_list, all_pairs, none")
+      ->delimiter(',');
   bench->add_option("--threads", thread_counts, "thread counts to time")->delimiter(',');
   bench->add_flag("--json", json, "one JSON object per line");
 

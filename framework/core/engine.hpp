@@ -142,9 +142,10 @@ private:
     const auto one = [&](std::size_t i, double& ke2, bool& too_fast, double& deepest) {
       Vec3 xi = x[i], vi = v[i];
       integrator_.pre_force(i, xi, vi, a[i], dt_);
-      const Vec3 ai = forces_.particle_acceleration(p_, i, xi, vi, deepest);
-      integrator_.post_force(vi, ai, dt_);
       x[i] = xi;
+      v[i] = vi;
+      const Vec3 ai = forces_.particle_acceleration(p_, i, xi, deepest);
+      integrator_.post_force(vi, ai, dt_);
       v[i] = vi;
       a[i] = ai;
       const double v2 = vi.squaredNorm();

@@ -86,28 +86,29 @@ public:
       measured_at_.assign(p.size(), Vec3::Zero());
     }
   }
-  // The acceleration of particle i at state (x, v), its walls' forces and contact count
-  // written to p.force[i], p.contacts[i]; deepest is raised to its largest overlap / radius.
+  // The acceleration of particle i at its state, which the caller has stored in p.position[i]
+  // and p.velocity[i] and passes in x (= p.position[i]) as well, so the common case needs no
+  // load of it; its walls' forces and contact count are written to p.force[i], p.contacts[i];
+  // deepest is raised to its largest overlap / radius.
   // A particle that has moved less than its clearance (its smallest gap to any wall when last
   // measured, less a rounding margin) since that measurement cannot touch a wall: its walls are
   // skipped, and its force is exactly what the full loop would give (zero). A unit normal means
   // a signed distance changes by at most the distance moved.
-  Vec3 particle_acceleration(Particles& p, std::size_t i, const Vec3& x, const Vec3& v,
-                             double& deepest) {
+  Vec3 particle_acceleration(Particles& p, std::size_t i, const Vec3& x, double& deepest) {
     if ((x - measured_at_[i]).squaredNorm() < clearance2_[i]) [[likely]] {
       p.force[i].setZero();
       p.contacts[i] = 0;
       return gravity_;
     }
-    return wall_pass(p, i, x, v, deepest);
+    return wall_pass(p, i, deepest);
   }
   void end_particle_pass(double deepest) { deepest_wall_overlap_ratio_ = deepest; }
 
 private:
-  // Every wall against particle i, and a new clearance; kept out of line so that the skip test
-  // above inlines into the step.
-  [[gnu::noinline]] Vec3 wall_pass(Particles& p, std::size_t i, const Vec3& x, const Vec3& v,
-                                   double& deepest) {
+  // Every wall against particle i, and a new clearance; kept out of line, and reading the state
+  // from p, so that the skip test above inlines into the step with the state in registers.
+  [[gnu::noinline]] Vec3 wall_pass(Particles& p, std::size_t i, double& deepest) {
+    const Vec3 x = p.position[i], v = p.velocity[i];
     const double r = p.radius[i];
     Vec3 f = Vec3::Zero();
     int contacts = 0;
@@ -163,7 +164,7 @@ private:
     begin_particle_pass(p);
     double deepest = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i)
-      p.acceleration[i] = particle_acceleration(p, i, p.position[i], p.velocity[i], deepest);
+      p.acceleration[i] = particle_acceleration(p, i, p.position[i], deepest);
     end_particle_pass(deepest);
   }
 

@@ -13,3 +13,7 @@ target_include_directories(vdem_framework PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vdem_framework PUBLIC Eigen3::Eigen fmt::fmt yaml-cpp PRIVATE ParaViewVTK::IO)
 find_package(OpenMP REQUIRED)
 target_link_libraries(vdem_framework PUBLIC OpenMP::OpenMP_CXX)
+# GCC leaves some of Eigen's small fixed-size expressions (v += c * a on a 3-vector) as calls;
+# in a one-particle step those calls cost more than the arithmetic. Eigen lets a project say
+# how strongly its internals are inlined.
+target_compile_definitions(vdem_framework PUBLIC "EIGEN_STRONG_INLINE=inline __attribute__((always_inline))")

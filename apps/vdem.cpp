@@ -155,7 +155,8 @@ int bench_scene(const std::string& file, long settle, long steps,
       else if (name == "verlet_list")
         s.neighbor_search.method = NeighborMethod::VerletList;
       else
-        throw std::invalid_argument("vdem bench: unknown search '" + name + "'");
+        throw std::invalid_argument("vdem bench: --search: unknown search '" + name +
+                                    "' (known: verlet_list, cell_list, all_pairs, none)");
       const long k = name == "all_pairs" ? std::min(steps, all_pairs_steps) : steps;
       const BenchRow r = time_segment(s, k);
       double diff = 0.0; // largest position difference from the one-thread Verlet run

@@ -1,8 +1,8 @@
-// Micro-benchmarks of the time step (Google Benchmark) on the DEM02 run as the verification case
-// runs it: released at rest, through its first 10 bounces (3.5 s, mostly free flight with 10
-// contacts), for each integrator; and the same run with a second, distant particle, which brings
-// in a neighbour search it never needs. Each iteration starts again from the release, so the
-// particle never reaches the resting state that a long continued run would time instead.
+// Micro-benchmarks of the time step (Google Benchmark). DEM02 as the verification case runs it:
+// released at rest, through its first 10 bounces (3.5 s, mostly free flight, 10 contacts), for
+// each integrator, each iteration starting again from the release; the same particle resting
+// on the floor (a wall contact every step); and the run with a second, distant particle, which
+// brings in a neighbour search it never needs.
 #include "core/simulation.hpp"
 #include "io/scene_yaml.hpp"
 
@@ -47,6 +47,27 @@ void BM_Dem02Step(benchmark::State& state) {
   run_steps(state, dem02(static_cast<vdem::IntegratorKind>(state.range(0))));
 }
 
+// The cost of a step in contact: the DEM02 particle resting on the floor (from 20 s on), timed
+// over 1 s of simulated time (136,000 steps).
+void BM_Dem02RestingStep(benchmark::State& state) {
+  vdem::Scene s = dem02(static_cast<vdem::IntegratorKind>(state.range(0)));
+  s.end_time = 1e9;
+  vdem::Simulation sim = vdem::compose(s);
+  std::visit(
+      [&](auto& e) {
+        e.run(20.0);
+        if (e.particles().contacts[0] != 1)
+          state.SkipWithError("the particle is not resting on the floor at 20 s");
+        const long start = e.steps();
+        for (auto _ : state)
+          e.run(e.time() + 1.0);
+        const auto steps = static_cast<double>(e.steps() - start);
+        state.counters["time_per_step"] =
+            benchmark::Counter(steps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+      },
+      sim);
+}
+
 void BM_Dem02PlusDistantParticleStep(benchmark::State& state) {
   vdem::Scene s = dem02(static_cast<vdem::IntegratorKind>(state.range(0)));
   vdem::ParticleSpec far = s.particles[0];
@@ -63,6 +84,10 @@ BENCHMARK(BM_Dem02Step)
     ->Arg(static_cast<int>(vdem::IntegratorKind::VelocityVerlet))
     ->Arg(static_cast<int>(vdem::IntegratorKind::AdamsBashforthMfix))
     ->Arg(static_cast<int>(vdem::IntegratorKind::EventRk4))
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Dem02RestingStep)
+    ->ArgName("integrator")
+    ->Arg(static_cast<int>(vdem::IntegratorKind::VelocityVerlet))
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Dem02PlusDistantParticleStep)
     ->ArgName("integrator")

@@ -54,6 +54,19 @@ add_test(NAME cli.unknown_case
   COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:vdem>;verify;DEM99" -DEXPECT_CODE=2
           "-DEXPECT_STDERR=unknown case 'DEM99'" -DONE_LINE=ON
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
+# vdem bench times a one-particle scene without a search (what tools/bench/dem02.py runs) and
+# names the searches it knows when given another.
+add_test(NAME cli.bench_without_search
+  COMMAND ${CMAKE_COMMAND}
+          "-DCOMMAND=$<TARGET_FILE:vdem>;bench;${VDEM_DATA_ROOT}/data/scenes/dem02.yaml;--steps;1000;--search;none;--threads;1;--json"
+          -DEXPECT_CODE=0 "-DEXPECT_STDOUT=\"search\": \"none\", \"threads\": 1, \"steps\": 1000"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
+add_test(NAME cli.bench_unknown_search
+  COMMAND ${CMAKE_COMMAND}
+          "-DCOMMAND=$<TARGET_FILE:vdem>;bench;${VDEM_DATA_ROOT}/data/scenes/dem02.yaml;--search;octree"
+          -DEXPECT_CODE=2 "-DEXPECT_STDERR=--search: unknown search 'octree' \\(known: verlet_list"
+          -DONE_LINE=ON -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
+set_tests_properties(cli.bench_without_search cli.bench_unknown_search PROPERTIES LABELS unit)
 add_test(NAME cli.run_good_scene
   COMMAND ${CMAKE_COMMAND}
           "-DCOMMAND=$<TARGET_FILE:vdem>;run;${CMAKE_CURRENT_SOURCE_DIR}/data/good_scene.yaml"

@@ -1,11 +1,15 @@
 # Runs one vdem command and checks its exit code and what it prints on stderr.
-# -DCOMMAND="vdem;run;file" -DEXPECT_CODE=2 [-DEXPECT_STDERR=regex] [-DONE_LINE=ON]
+# -DCOMMAND="vdem;run;file" -DEXPECT_CODE=2 [-DEXPECT_STDERR=regex] [-DEXPECT_STDOUT=regex]
+# [-DONE_LINE=ON]
 execute_process(COMMAND ${COMMAND} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT code EQUAL EXPECT_CODE)
   message(FATAL_ERROR "exit code ${code}, expected ${EXPECT_CODE}\nstdout:\n${out}\nstderr:\n${err}")
 endif()
 if(DEFINED EXPECT_STDERR AND NOT err MATCHES "${EXPECT_STDERR}")
   message(FATAL_ERROR "stderr does not match '${EXPECT_STDERR}':\n${err}")
+endif()
+if(DEFINED EXPECT_STDOUT AND NOT out MATCHES "${EXPECT_STDOUT}")
+  message(FATAL_ERROR "stdout does not match '${EXPECT_STDOUT}':\n${out}")
 endif()
 if(ONE_LINE)
   string(STRIP "${err}" stripped)

@@ -17,6 +17,7 @@ Prints, all measured in this run:
    each against the exact soft-contact solution. LAMMPS' apexes come from its trajectory,
    written after every step in a separate run, with the rule vdem's probe uses (the top of the
    parabola through the last three samples of each flight).
+Every timed process runs pinned to one core (taskset), the same for both codes.
 Needs the Debian package lammps (tools/install-deps.sh --bench) unless --no-lammps.
 """
 import argparse
@@ -39,6 +40,11 @@ SCENE = os.path.join(ROOT, "data", "scenes", "dem02.yaml")
 LAMMPS_INPUT = os.path.join(ROOT, "bench", "dem02", "in.dem02.lmp")
 POINT = "kn5e5.en0.9"  # the point data/scenes/dem02.yaml holds
 INTEGRATORS = ["symplectic_euler", "velocity_verlet", "adams_bashforth_mfix", "event_rk4"]
+
+
+# Every timed process is pinned to the same core (taskset): unpinned, a run on this 2-core
+# machine now and then takes 40-50 % longer throughout, as when its other vCPU is busy.
+PIN = (["taskset", "-c", str(max(os.sched_getaffinity(0)))] if shutil.which("taskset") else [])
 
 
 def fail(msg):
@@ -68,17 +74,16 @@ def median_wall_time(cmd, repeats):
     times = []
     for _ in range(repeats):
         t0 = time.perf_counter()
-        subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, cwd=ROOT)
+        subprocess.run(PIN + cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, cwd=ROOT)
         times.append(time.perf_counter() - t0)
     return statistics.median(times)
 
 
 def step_costs(exe, processes=3):
-    """Median over `processes` runs of the benchmark binary, each the median of 3 repetitions:
-    on this shared machine one process in a few runs ~40 % slower throughout."""
+    """Median over `processes` runs of the benchmark binary, each the median of 3 repetitions."""
     runs = {}
     for _ in range(processes):
-        out = subprocess.run([exe, "--benchmark_format=json", "--benchmark_min_time=0.2",
+        out = subprocess.run(PIN + [exe, "--benchmark_format=json", "--benchmark_min_time=0.2",
                               "--benchmark_repetitions=3", "--benchmark_report_aggregates_only=true"],
                              check=True, capture_output=True, text=True).stdout
         for b in json.loads(out)["benchmarks"]:
@@ -89,6 +94,8 @@ def step_costs(exe, processes=3):
             label = INTEGRATORS[int(m.group(1))] if m else name
             if "Distant" in name:
                 label += " + a distant particle (Verlet list)"
+            elif "Resting" in name:
+                label += ", resting on the floor (a contact every step)"
             runs.setdefault(label, []).append(b["time_per_step"])
     return {label: statistics.median(t) for label, t in runs.items()}
 
@@ -109,7 +116,7 @@ def vdem_point(vdem, work):
 def vdem_loop(vdem, steps, repeats):
     per_step = []
     for _ in range(repeats):
-        out = subprocess.run([vdem, "bench", SCENE, "--steps", str(steps), "--search", "none",
+        out = subprocess.run(PIN + [vdem, "bench", SCENE, "--steps", str(steps), "--search", "none",
                               "--threads", "1", "--json"], check=True, capture_output=True,
                              text=True, cwd=ROOT).stdout
         per_step += [json.loads(l)["seconds_per_step"] for l in out.splitlines() if l.startswith("{")]
@@ -117,7 +124,7 @@ def vdem_loop(vdem, steps, repeats):
 
 
 def lammps(lmp, work, p, steps, traj):
-    args = [lmp, "-in", LAMMPS_INPUT, "-log", "none", "-var", "kn", repr(p["k_n"]), "-var", "eta",
+    args = PIN + [lmp, "-in", LAMMPS_INPUT, "-log", "none", "-var", "kn", repr(p["k_n"]), "-var", "eta",
             repr(p["eta"]), "-var", "g", repr(p["g"]), "-var", "dt", repr(p["dt"]), "-var", "nrun",
             str(steps), "-var", "traj", "1" if traj else "0", "-var", "file", "traj.txt"]
     r = subprocess.run(args, cwd=work, capture_output=True, text=True)
@@ -191,7 +198,7 @@ def main():
     print("1. DEM02 time per step, release to the 10th apex (bench/bench_step.cpp; median of 3 processes x 3 repetitions):")
     costs = step_costs(bench)
     for name, s in costs.items():
-        print(f"   {name:<52} {s * 1e9:7.1f} ns/step")
+        print(f"   {name:<62} {s * 1e9:7.1f} ns/step")
     result["step_seconds"] = costs
 
     print(f"\n2. Whole commands, wall time (median of {a.repeats}, process start included):")
@@ -236,6 +243,9 @@ def main():
             fail(f"LAMMPS' trajectory gave {len(lmp_apex)} apexes, expected {len(exact)}")
     print("\n   bounce  exact apex (m)   vdem error (%)" + ("   LAMMPS error (%)   |vdem - LAMMPS| (m)" if lmp_apex else ""))
     worst = {"vdem": 0.0, "lammps": 0.0, "difference_m": 0.0}
+    result["point"]["apexes"] = [{"bounce": i + 1, "exact_m": ex, "vdem_m": v,
+                                  "lammps_m": lmp_apex[i] if lmp_apex else None}
+                                 for i, (ex, v) in enumerate(zip(exact, vdem_apex))]
     for i, (ex, v) in enumerate(zip(exact, vdem_apex)):
         ev = 100.0 * (v - ex) / ex
         worst["vdem"] = max(worst["vdem"], abs(ev))

@@ -62,16 +62,6 @@ def lammps(work, data, p, L, settle, steps, ranks):
             "seconds": seconds, "particle_steps_per_second": atoms * nsteps / seconds}
 
 
-def step_cost(vdem):
-    """DEM02's one-particle step, and with a second distant particle (bench/bench_step.cpp)."""
-    exe = os.path.join(os.path.dirname(os.path.dirname(vdem)), "bench", "vdem_bench_step")
-    if not os.path.exists(exe):
-        return []
-    out = subprocess.run([exe, "--benchmark_format=json", "--benchmark_min_time=0.2"], check=True,
-                         capture_output=True, text=True).stdout
-    return [(b["name"], b["time_per_step"] * 1e9) for b in json.loads(out)["benchmarks"]]
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n", type=int, default=10000, choices=[10000, 50000])
@@ -109,12 +99,6 @@ def main():
     for r in rows:
         print(f"{r['code']:<7} {r['search']:<12} {r['threads']:>7} {r['steps']:>6} "
               f"{r['seconds'] / r['steps']:>10.4g} {r['particle_steps_per_second']:>17.4g}")
-    costs = step_cost(a.vdem)
-    if costs:
-        print("\nDEM02 step cost (bench/bench_step.cpp; integrator 0 symplectic Euler, 1 velocity Verlet, "
-              "2 MFIX Adams-Bashforth, 3 event_rk4):")
-        for name, ns in costs:
-            print(f"  {name:<45} {ns:8.1f} ns/step")
     best = {(r["code"], r["threads"]): r for r in rows
             if r["code"] == "LAMMPS" or r["search"] == "verlet_list"}
     print()

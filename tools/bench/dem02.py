@@ -17,7 +17,8 @@ Prints, all measured in this run:
    each against the exact soft-contact solution. LAMMPS' apexes come from its trajectory,
    written after every step in a separate run, with the rule vdem's probe uses (the top of the
    parabola through the last three samples of each flight).
-Every timed process runs pinned to one core (taskset), the same for both codes.
+Every timed process runs pinned to one core (taskset), the same for both codes: the faster
+of the machine's cores in a short probe at the start.
 Needs the Debian package lammps (tools/install-deps.sh --bench) unless --no-lammps.
 """
 import argparse
@@ -42,9 +43,28 @@ POINT = "kn5e5.en0.9"  # the point data/scenes/dem02.yaml holds
 INTEGRATORS = ["symplectic_euler", "velocity_verlet", "adams_bashforth_mfix", "event_rk4"]
 
 
-# Every timed process is pinned to the same core (taskset): unpinned, a run on this 2-core
-# machine now and then takes 40-50 % longer throughout, as when its other vCPU is busy.
-PIN = (["taskset", "-c", str(max(os.sched_getaffinity(0)))] if shutil.which("taskset") else [])
+# Every timed process is pinned to one core (taskset), the same for both codes. On this shared
+# 2-core machine one core is at times much slower than the other for minutes (its host is
+# busy), and an unpinned run lands on either; so a short probe picks the faster core first.
+PIN = []
+
+
+def pick_core(vdem):
+    cores = sorted(os.sched_getaffinity(0))
+    if not shutil.which("taskset") or len(cores) < 2:
+        return None
+    speed = {}
+    for c in cores:
+        times = []
+        for _ in range(3):
+            out = subprocess.run(["taskset", "-c", str(c), vdem, "bench", SCENE, "--steps", "200000",
+                                  "--search", "none", "--threads", "1", "--json"], check=True,
+                                 capture_output=True, text=True, cwd=ROOT).stdout
+            times.append(json.loads(out.splitlines()[0])["seconds_per_step"])
+        speed[c] = statistics.median(times)
+    best = min(speed, key=speed.get)
+    PIN[:] = ["taskset", "-c", str(best)]
+    return best, speed
 
 
 def fail(msg):
@@ -194,6 +214,12 @@ def main():
         fail("LAMMPS (lmp) not found: tools/install-deps.sh --bench installs it, or pass --no-lammps")
     work = tempfile.mkdtemp(prefix="vdem_dem02_")
     result = {}
+    picked = pick_core(vdem)
+    if picked:
+        best, speed = picked
+        print(f"pinned to core {best} (probe, ns/step by core: "
+              + ", ".join(f"{c}: {t * 1e9:.1f}" for c, t in speed.items()) + ")\n")
+        result["core"] = {"pinned": best, "probe_seconds_per_step": speed}
 
     print("1. DEM02 time per step, release to the 10th apex (bench/bench_step.cpp; median of 3 processes x 3 repetitions):")
     costs = step_costs(bench)

@@ -249,3 +249,43 @@ TEST(Instability, NonFiniteVelocityStopsTheRunOnEitherPath) {
     }
   }
 }
+
+TEST(FusedPass, TwoThreadsGiveTheSameNumbersAsOne) {
+  // Above kParallelMinParticles the fused pass runs on the engine's threads; each particle's
+  // step depends on its own state only, so the run must not change by a bit.
+  Scene s = parse_scene(kApart, "apart");
+  s.neighbor_search.method = NeighborMethod::None;
+  const ParticleSpec base = s.particles[0];
+  s.particles.clear();
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 20; ++j)
+      for (int k = 0; k < 12; ++k) { // 4800 particles
+        ParticleSpec p = base;
+        p.radius = 0.02;
+        p.position = Vec3(0.1 + 0.14 * i, 0.1 + 0.14 * j, 0.05 + 0.07 * k);
+        p.velocity = Vec3(0.5 * ((i + k) % 5 - 2), 0.3 * ((j + 2 * k) % 3 - 1), -0.2 * (k % 4));
+        s.particles.push_back(p);
+      }
+  ASSERT_GE(s.particles.size(), kParallelMinParticles);
+  std::vector<Particles> end;
+  long wall_contacts = 0;
+  for (int threads : {1, 2}) {
+    s.threads = threads;
+    Simulation sim = compose(s);
+    std::visit(
+        [&](auto& e) {
+          e.run(0.2, [&](const auto& en) {
+            for (int c : en.particles().contacts)
+              wall_contacts += c;
+            return true;
+          });
+          end.push_back(e.particles());
+        },
+        sim);
+  }
+  EXPECT_GT(wall_contacts, 1000);
+  for (std::size_t i = 0; i < end[0].size(); ++i) {
+    ASSERT_EQ(end[0].position[i], end[1].position[i]) << "particle " << i;
+    ASSERT_EQ(end[0].velocity[i], end[1].velocity[i]) << "particle " << i;
+  }
+}

@@ -28,42 +28,41 @@ void staged_step(Staged& integ, Particles& p, double dt, Evaluate&& evaluate) {
                  [&](std::size_t i) { integ.post_force(p.velocity[i], p.acceleration[i], dt); });
 }
 
-// Semi-implicit (symplectic) Euler, MFIX EULER: v += dt a(n); x += dt v(n+1).
-struct SymplecticEuler {
-  static constexpr const char* name = "symplectic_euler";
+// What the staged schemes share: step() over all particles, and stages that do nothing unless
+// the scheme says otherwise (a scheme's own prepare or post_force hides these).
+template <class Scheme> struct Staged {
   static constexpr bool staged = true;
   void prepare(const Particles&) {}
+  void post_force(Vec3&, const Vec3&, double) const {}
+  template <class Evaluate> void step(Particles& p, double dt, Evaluate&& evaluate) {
+    staged_step(static_cast<Scheme&>(*this), p, dt, evaluate);
+  }
+};
+
+// Semi-implicit (symplectic) Euler, MFIX EULER: v += dt a(n); x += dt v(n+1).
+struct SymplecticEuler : Staged<SymplecticEuler> {
+  static constexpr const char* name = "symplectic_euler";
   void pre_force(std::size_t, Vec3& x, Vec3& v, const Vec3& a, double dt) const {
     v += dt * a;
     x += dt * v;
-  }
-  void post_force(Vec3&, const Vec3&, double) const {}
-  template <class Evaluate> void step(Particles& p, double dt, Evaluate&& evaluate) {
-    staged_step(*this, p, dt, evaluate);
   }
 };
 
 // Velocity Verlet, LAMMPS/LIGGGHTS fix nve/sphere: half kick, drift, forces, half kick. The
 // forces see the half-step velocity, as in those codes, so the dashpot is first order in dt.
-struct VelocityVerlet {
+struct VelocityVerlet : Staged<VelocityVerlet> {
   static constexpr const char* name = "velocity_verlet";
-  static constexpr bool staged = true;
-  void prepare(const Particles&) {}
   void pre_force(std::size_t, Vec3& x, Vec3& v, const Vec3& a, double dt) const {
     v += 0.5 * dt * a;
     x += dt * v;
   }
   void post_force(Vec3& v, const Vec3& a, double dt) const { v += 0.5 * dt * a; }
-  template <class Evaluate> void step(Particles& p, double dt, Evaluate&& evaluate) {
-    staged_step(*this, p, dt, evaluate);
-  }
 };
 
 // MFIX ADAMS_BASHFORTH: v(n+1) = v(n) + dt/2 (3 a(n) - a(n-1)); x(n+1) = x(n) + dt/2 (v(n) +
 // v(n+1)); on the first step a(n-1) = a(n). Keeps a(n-1) as its own state.
-struct AdamsBashforthMfix {
+struct AdamsBashforthMfix : Staged<AdamsBashforthMfix> {
   static constexpr const char* name = "adams_bashforth_mfix";
-  static constexpr bool staged = true;
   std::vector<Vec3> previous_acceleration;
 
   void prepare(const Particles& p) {
@@ -76,10 +75,6 @@ struct AdamsBashforthMfix {
     v += h * (3.0 * a - previous_acceleration[i]);
     x += h * (v_old + v);
     previous_acceleration[i] = a;
-  }
-  void post_force(Vec3&, const Vec3&, double) const {}
-  template <class Evaluate> void step(Particles& p, double dt, Evaluate&& evaluate) {
-    staged_step(*this, p, dt, evaluate);
   }
 };
 

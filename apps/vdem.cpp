@@ -146,17 +146,11 @@ int bench_scene(const std::string& file, long settle, long steps,
     for (int t : threads) {
       Scene s = start;
       s.threads = t;
-      if (name == "none") // no pair contacts: what a one-particle scene gets whatever it asks
-        s.neighbor_search.method = NeighborMethod::None;
-      else if (name == "all_pairs")
-        s.neighbor_search.method = NeighborMethod::AllPairs;
-      else if (name == "cell_list")
-        s.neighbor_search.method = NeighborMethod::CellList;
-      else if (name == "verlet_list")
-        s.neighbor_search.method = NeighborMethod::VerletList;
-      else
+      const auto method = neighbor_method_from_string(name);
+      if (!method)
         throw std::invalid_argument("vdem bench: --search: unknown search '" + name +
-                                    "' (known: verlet_list, cell_list, all_pairs, none)");
+                                    "' (known: " + neighbor_method_names() + ")");
+      s.neighbor_search.method = *method; // none: what a one-particle scene gets anyway
       const long k = name == "all_pairs" ? std::min(steps, all_pairs_steps) : steps;
       const BenchRow r = time_segment(s, k);
       double diff = 0.0; // largest position difference from the one-thread Verlet run
@@ -292,9 +286,7 @@ int main(int argc, char** argv) {
   bench->add_option("--steps", bench_steps, "timed steps per configuration");
   bench->add_option("--all-pairs-steps", all_pairs_steps,
                     "timed steps for all_pairs (it is O(N^2))");
-  bench
-      ->add_option("--search", searches,
-                   "searches to time: verlet_list, cell_list, all_pairs, none")
+  bench->add_option("--search", searches, "searches to time: " + neighbor_method_names())
       ->delimiter(',');
   bench->add_option("--threads", thread_counts, "thread counts to time")->delimiter(',');
   bench->add_flag("--json", json, "one JSON object per line");

@@ -64,7 +64,7 @@ add_test(NAME cli.bench_without_search
 add_test(NAME cli.bench_unknown_search
   COMMAND ${CMAKE_COMMAND}
           "-DCOMMAND=$<TARGET_FILE:vdem>;bench;${VDEM_DATA_ROOT}/data/scenes/dem02.yaml;--search;octree"
-          -DEXPECT_CODE=2 "-DEXPECT_STDERR=--search: unknown search 'octree' \\(known: verlet_list"
+          -DEXPECT_CODE=2 "-DEXPECT_STDERR=--search: unknown search 'octree' \\(known: none, all_pairs"
           -DONE_LINE=ON -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
 set_tests_properties(cli.bench_without_search cli.bench_unknown_search PROPERTIES LABELS unit)
 add_test(NAME cli.run_good_scene

@@ -119,5 +119,7 @@ inline const PlaneWall* floor_wall(const Scene& s) {
 const char* to_string(IntegratorKind k);
 std::optional<IntegratorKind> integrator_from_string(const std::string& name);
 std::vector<std::string> integrator_names();
+std::optional<NeighborMethod> neighbor_method_from_string(const std::string& name);
+std::string neighbor_method_names(); // "none, all_pairs, cell_list, verlet_list"
 
 } // namespace vdem

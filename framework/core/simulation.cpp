@@ -22,6 +22,14 @@ constexpr std::array<std::pair<IntegratorKind, const char*>, 4> kIntegrators{{
     {IntegratorKind::EventRk4, EventRk4::name},
 }};
 
+// The names scene files and `vdem bench` use (the searches' own names, and "none").
+constexpr std::array<std::pair<NeighborMethod, const char*>, 4> kNeighborMethods{{
+    {NeighborMethod::None, NoPairSearch::name},
+    {NeighborMethod::AllPairs, AllPairsBuild::name},
+    {NeighborMethod::CellList, CellListBuild::name},
+    {NeighborMethod::VerletList, VerletListSearch::name},
+}};
+
 double lightest_mass(const Particles& p) {
   return p.size() ? *std::min_element(p.mass.begin(), p.mass.end())
                   : std::numeric_limits<double>::infinity();
@@ -156,6 +164,20 @@ std::vector<std::string> integrator_names() {
   std::vector<std::string> names;
   for (const auto& [kind, n] : kIntegrators)
     names.emplace_back(n);
+  return names;
+}
+
+std::optional<NeighborMethod> neighbor_method_from_string(const std::string& name) {
+  for (const auto& [method, n] : kNeighborMethods)
+    if (name == n)
+      return method;
+  return std::nullopt;
+}
+
+std::string neighbor_method_names() {
+  std::string names;
+  for (const auto& [method, n] : kNeighborMethods)
+    names += (names.empty() ? "" : ", ") + std::string(n);
   return names;
 }
 

@@ -102,18 +102,12 @@ void read_neighbor_search(const YamlReader& r, const YAML::Node& n, Scene& s) {
   r.allow_keys(n, "neighbor_search", {"method", "skin"});
   if (n["method"]) {
     const std::string m = r.text(n["method"], "neighbor_search.method");
-    if (m == "none")
-      s.neighbor_search.method = NeighborMethod::None;
-    else if (m == "all_pairs")
-      s.neighbor_search.method = NeighborMethod::AllPairs;
-    else if (m == "cell_list")
-      s.neighbor_search.method = NeighborMethod::CellList;
-    else if (m == "verlet_list")
-      s.neighbor_search.method = NeighborMethod::VerletList;
-    else
+    const auto method = neighbor_method_from_string(m);
+    if (!method)
       r.fail("neighbor_search.method",
-             fmt::format("unknown method '{}' (known: none, all_pairs, cell_list, verlet_list)", m),
+             fmt::format("unknown method '{}' (known: {})", m, neighbor_method_names()),
              n["method"]);
+    s.neighbor_search.method = *method;
   }
   if (n["skin"])
     s.neighbor_search.skin = positive(r, n["skin"], "neighbor_search.skin");

@@ -148,7 +148,8 @@ private:
     Vec3 normal;
     double offset;
   };
-  // The one formula for a wall overlap, so every test of a contact agrees to the last bit.
+  // The one formula the contact loops use for a wall overlap (force, skip, candidates, touching
+  // set), so their tests of a contact agree to the last bit.
   static double overlap(const Plane& w, const Vec3& x, double r) {
     return r + w.offset - w.normal.dot(x);
   }

@@ -87,7 +87,8 @@ def scene_parameters():
     m = rho * 4.0 / 3.0 * math.pi * r ** 3
     zeta = abs(math.log(e)) / math.sqrt(math.pi ** 2 + math.log(e) ** 2)
     return {"k_n": k, "e_n": e, "g": g, "radius": r, "mass": m,
-            "eta": 2.0 * zeta * math.sqrt(m * k), "dt": frac * math.pi / math.sqrt(k / m)}
+            "eta": 2.0 * zeta * math.sqrt(m * k), "dt": frac * math.pi / math.sqrt(k / m),
+            "fraction": frac}
 
 
 def median_wall_time(cmd, repeats):
@@ -252,7 +253,8 @@ def main():
         if lmp:
             lmp_runs.append(lammps(lmp, work, p, steps, False))
     vdem_s = statistics.median(vdem_runs)
-    result["point"] = {"dt": p["dt"], "steps": steps, "vdem_seconds_per_step": vdem_s}
+    result["point"] = {"dt": p["dt"], "fraction_of_collision_time": p["fraction"], "steps": steps,
+                       "vdem_seconds_per_step": vdem_s}
     print(f"   vdem (vdem bench, its loop, no output), median of {a.repeats}: {vdem_s * 1e9:8.1f} ns/step")
     lmp_apex = []
     if lmp:

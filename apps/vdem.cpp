@@ -1,10 +1,10 @@
 // The vdem command line: list and run verification cases, run scene files.
-#include "core/simulation.hpp"
 #include "harness/registry.hpp"
 #include "harness/runner.hpp"
 #include "harness/study.hpp"
 #include "io/scene_outputs.hpp"
 #include "io/scene_yaml.hpp"
+#include "simulation/simulation.hpp"
 #include "stability/stability_map.hpp"
 
 #include <CLI/CLI.hpp>
@@ -113,7 +113,7 @@ BenchRow time_segment(const Scene& s, long steps) {
   Simulation sim = compose(s);
   std::visit(
       [&](auto& e) {
-        row.search = std::decay_t<decltype(e.forces().search())>::name;
+        row.search = e.forces().search() ? e.forces().search()->name() : "none";
         const auto start = std::chrono::steady_clock::now();
         e.run(static_cast<double>(steps) * e.dt() * (1.0 + 1e-12));
         row.seconds =

@@ -3,7 +3,7 @@
 // each integrator, each iteration starting again from the release; the same particle resting
 // on the floor (a wall contact every step); and the run with a second, distant particle, which
 // brings in a neighbour search it never needs.
-#include "core/simulation.hpp"
+#include "simulation/simulation.hpp"
 #include "io/scene_yaml.hpp"
 
 #include <benchmark/benchmark.h>

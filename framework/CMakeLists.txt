@@ -1,8 +1,12 @@
+# The DEM library, in layers that include one way only (doc/architecture.md):
+#   base/ -> contact/, walls/, neighbor/, integrators/ -> scene/ -> simulation/ -> io/, probes/
 add_library(vdem_framework
-  core/simulation.cpp
-  core/stability.cpp
+  contact/linear_spring_dashpot.cpp
+  integrators/integrators.cpp
   neighbor/neighbor_search.cpp
-  forces/linear_spring_dashpot.cpp
+  scene/properties.cpp
+  scene/stability.cpp
+  simulation/simulation.cpp
   io/scene_yaml.cpp
   io/trajectory_csv.cpp
   io/yaml_reader.cpp

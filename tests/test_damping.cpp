@@ -1,4 +1,4 @@
-#include "forces/linear_spring_dashpot.hpp"
+#include "contact/linear_spring_dashpot.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,15 @@
 // Composition and the step loop: what a scene declares is what is built; pair forces obey
 // Newton's third law; a run that goes unstable stops with a message that says why.
-#include "core/simulation.hpp"
 #include "io/scene_yaml.hpp"
+#include "scene/contact_models.hpp"
+#include "simulation/simulation.hpp"
 
 #include <gtest/gtest.h>
 
 #include <limits>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 #include <string>
 #include <vector>
 
@@ -45,12 +49,55 @@ Vec3 momentum(const Particles& p) {
 
 TEST(Compose, OneParticleSceneBuildsNoPairLoop) {
   const Simulation sim = compose(parse_scene(kBounce, "bounce"));
-  EXPECT_TRUE((std::holds_alternative<Engine<VelocityVerlet, LsdForces<NoPairSearch>>>(sim)));
+  ASSERT_TRUE(std::holds_alternative<Engine<VelocityVerlet>>(sim));
+  const ForceField& f = std::get<Engine<VelocityVerlet>>(sim).forces();
+  EXPECT_EQ(f.search(), nullptr);
+  EXPECT_TRUE(f.per_particle());
+  EXPECT_NE(dynamic_cast<const ContactForces<LsdModel>*>(&f), nullptr);
+  EXPECT_FALSE(f.has_history()); // frictionless: no contact history at all
+  EXPECT_FALSE(f.exerts_torque());
+  EXPECT_FALSE(std::get<Engine<VelocityVerlet>>(sim).particles().rotates());
 }
 
 TEST(Compose, TwoParticleSceneBuildsThePairLoop) {
   const Simulation sim = compose(parse_scene(kPair, "pair"));
-  EXPECT_TRUE((std::holds_alternative<Engine<SymplecticEuler, LsdForces<VerletListSearch>>>(sim)));
+  ASSERT_TRUE(std::holds_alternative<Engine<SymplecticEuler>>(sim));
+  const ForceField& f = std::get<Engine<SymplecticEuler>>(sim).forces();
+  ASSERT_NE(f.search(), nullptr);
+  EXPECT_EQ(f.search()->method(), NeighborMethod::VerletList);
+  EXPECT_FALSE(f.per_particle());
+}
+
+TEST(Compose, HertzSceneGetsTheHertzContactLoop) {
+  Scene s = parse_scene(kBounce, "bounce");
+  s.contact.law = NormalLaw::Hertz;
+  s.materials[0].youngs_modulus = 1e7;
+  s.materials[0].poisson_ratio = 0.3;
+  const Simulation sim = compose(s);
+  EXPECT_NE(dynamic_cast<const ContactForces<HertzModel>*>(
+                &std::get<Engine<VelocityVerlet>>(sim).forces()),
+            nullptr);
+}
+
+TEST(Compose, ThreadCountIsTheScenesAndLeaksIntoNoOtherRun) {
+  // The engine passes its count to every loop; nothing sets OpenMP's process-wide default, so
+  // a scene without `threads:` gets the default whatever ran before it.
+  Scene s = parse_scene(kPair, "pair");
+  const int default_threads = resolve_threads(s);
+  s.threads = 3;
+  Simulation three = compose(s);
+  std::visit(
+      [](auto& e) {
+        EXPECT_EQ(e.threads(), 3);
+        e.run(0.001);
+      },
+      three);
+  s.threads = 0;
+  Simulation unset = compose(s);
+  std::visit([&](auto& e) { EXPECT_EQ(e.threads(), default_threads); }, unset);
+#ifdef _OPENMP
+  EXPECT_EQ(omp_get_max_threads(), default_threads);
+#endif
 }
 
 TEST(PairContact, NewtonsThirdLawAndMomentumToRoundOff) {
@@ -212,8 +259,7 @@ TEST(FusedPass, SameNumbersAsTheStagedLoopForEveryStagedIntegrator) {
       Simulation sim = compose(s);
       std::visit(
           [&](auto& e) {
-            using Forces = typename std::decay_t<decltype(e)>::forces_type;
-            EXPECT_EQ(Forces::per_particle, m == NeighborMethod::None);
+            EXPECT_EQ(e.forces().per_particle(), m == NeighborMethod::None);
             e.run(1.0, [&](const auto& en) {
               for (int c : en.particles().contacts)
                 wall_contacts += c;

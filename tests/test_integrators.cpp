@@ -37,7 +37,7 @@ template <class Integrator> double oscillator_error(double w, double b, double d
   Integrator integ;
   const long n = std::lround(t_end / dt);
   for (long i = 0; i < n; ++i)
-    integ.step(p, dt, evaluate);
+    integ.step(p, dt, 1, evaluate);
   const double wd = std::sqrt(w * w - b * b);
   const double exact =
       std::exp(-b * t_end) * (std::cos(wd * t_end) + b / wd * std::sin(wd * t_end));
@@ -56,7 +56,7 @@ template <class Integrator> Particles free_fall(double dt, long steps) {
   evaluate();
   Integrator integ;
   for (long i = 0; i < steps; ++i)
-    integ.step(p, dt, evaluate);
+    integ.step(p, dt, 1, evaluate);
   return p;
 }
 
@@ -105,7 +105,7 @@ TEST(VelocityVerlet, KeepsOscillatorEnergyBounded) {
   VelocityVerlet vv;
   double max_energy = 0.0;
   for (int i = 0; i < 62832; ++i) {
-    vv.step(p, 0.1, evaluate);
+    vv.step(p, 0.1, 1, evaluate);
     max_energy =
         std::max(max_energy, 0.5 * (p.position[0].squaredNorm() + p.velocity[0].squaredNorm()));
   }

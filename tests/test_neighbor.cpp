@@ -1,8 +1,8 @@
 // The three neighbour searches find the same contacts: on random polydisperse packings (dense and
 // sparse, touching walls and corners) and after many steps of motion. Energy and momentum on a
 // gas of elastic particles.
-#include "core/simulation.hpp"
 #include "neighbor/neighbor_search.hpp"
+#include "simulation/simulation.hpp"
 
 #include <gtest/gtest.h>
 
@@ -58,9 +58,9 @@ void expect_same_contacts(const Particles& p, double skin) {
   AllPairsSearch all;
   CellListSearch cells;
   VerletListSearch verlet(skin);
-  all.update(p);
-  cells.update(p);
-  verlet.update(p);
+  all.update(p, 1);
+  cells.update(p, 1);
+  verlet.update(p, 1);
   const PairSet reference = contacts_of(p, all.pairs());
   EXPECT_EQ(contacts_of(p, cells.pairs()), reference);
   EXPECT_EQ(contacts_of(p, verlet.pairs()), reference);
@@ -77,7 +77,7 @@ TEST(NeighborSearch, SameContactsOnDensePolydispersePacking) {
   const Particles p = random_packing(1500, 0.5e-3, 1.5e-3, 0.03, 0.2, 1);
   ASSERT_GT(p.size(), 1000u);
   AllPairsSearch all;
-  all.update(p);
+  all.update(p, 1);
   ASSERT_GT(contacts_of(p, all.pairs()).size(), 300u); // really dense: many contacts
   expect_same_contacts(p, 0.2e-3);
 }
@@ -154,11 +154,12 @@ TEST(NeighborSearch, SameTrajectoryAfterManySteps) {
             return true;
           });
           end.push_back(e.particles());
-          if constexpr (requires { e.forces().search().builds(); })
-            if (m == NeighborMethod::VerletList) {
-              EXPECT_LT(e.forces().search().builds(), 3000); // the skin saves rebuilds
-              EXPECT_GT(e.forces().search().builds(), 1);    // and the particles did move
-            }
+          ASSERT_NE(e.forces().search(), nullptr);
+          EXPECT_EQ(e.forces().search()->method(), m);
+          if (m == NeighborMethod::VerletList) {
+            EXPECT_LT(e.forces().search()->builds(), 3000); // the skin saves rebuilds
+            EXPECT_GT(e.forces().search()->builds(), 1);    // and the particles did move
+          }
         },
         sim);
   }

@@ -1,6 +1,6 @@
 // Scene loading: a good file loads; every kind of bad input is one InputError whose one-line
 // message names the file, the key and the problem.
-#include "core/simulation.hpp"
+#include "simulation/simulation.hpp"
 #include "io/scene_yaml.hpp"
 
 #include <gtest/gtest.h>

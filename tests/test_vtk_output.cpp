@@ -1,6 +1,6 @@
 // The VTK series read back with VTK's own readers: points, arrays and times must be the
 // simulation state that was written, in both encodings; the walls are polygons on their planes.
-#include "core/simulation.hpp"
+#include "simulation/simulation.hpp"
 #include "io/scene_outputs.hpp"
 #include "io/scene_yaml.hpp"
 #include "io/vtk_output.hpp"

@@ -1,31 +1,52 @@
 #pragma once
-// Time integrators as the reference codes use them (references.md section 3). Each talks to the
+// Time integrators as the reference codes use them (doc/physics.md section 3). Each talks to the
 // particle state and a callback that re-evaluates accelerations at the current state (Chrono's
-// state interface), never to walls or laws. On entry p.acceleration holds a(x_n, v_n); on exit
-// it holds the accelerations at the new state.
-#include "core/parallel.hpp"
-#include "core/particles.hpp"
+// state interface), never to walls or laws. On entry p.acceleration (and p.angular_acceleration
+// where the particles rotate) holds the rates at (x_n, v_n); on exit, those at the new state.
+#include "base/parallel.hpp"
+#include "base/particles.hpp"
+#include "integrators/state.hpp"
 
+#include <array>
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace vdem {
 
-// The three classic schemes are written once, as two stages per particle around the force
-// evaluation: pre_force (kicks and drift from the accelerations at the start of the step) and
-// post_force (what needs the new accelerations). step() runs them over all particles, with the
-// force evaluation between; a scene without pair contacts runs them particle by particle in one
-// fused pass instead (Engine), which gives the same numbers since each particle's forces then
-// depend only on its own state. Particle loops go through for_each_index (core/parallel.hpp):
-// on the engine's threads for many particles, in the same static blocks as the contact loop.
+enum class IntegratorKind { SymplecticEuler, VelocityVerlet, AdamsBashforthMfix, EventRk4 };
+
+// The names scene and case files use.
+const char* to_string(IntegratorKind k);
+std::optional<IntegratorKind> integrator_from_string(const std::string& name);
+std::vector<std::string> integrator_names();
+
+// The three classic schemes are written once, as two stages per particle and block around the
+// force evaluation: pre_force (kicks and drift from the rates at the start of the step) and
+// post_force (what needs the new rates). For a Rotation block the value q is a scratch the
+// stage may drift and the caller drops (a sphere's orientation is not kept). step() runs the
+// stages over all particles, with the force evaluation between; a scene without pair contacts
+// runs them particle by particle in one fused pass instead (Engine), which gives the same
+// numbers since each particle's forces then depend only on its own state.
 template <class Staged, class Evaluate>
-void staged_step(Staged& integ, Particles& p, double dt, Evaluate&& evaluate) {
+void staged_step(Staged& integ, Particles& p, double dt, int threads, Evaluate&& evaluate) {
   integ.prepare(p);
-  for_each_index(p.size(), [&](std::size_t i) {
-    integ.pre_force(i, p.position[i], p.velocity[i], p.acceleration[i], dt);
+  const bool rot = p.rotates();
+  for_each_index(p.size(), threads, [&](std::size_t i) {
+    integ.template pre_force<Block::Translation>(i, p.position[i], p.velocity[i], p.acceleration[i],
+                                                 dt);
+    if (rot) {
+      Vec3 no_orientation = Vec3::Zero();
+      integ.template pre_force<Block::Rotation>(i, no_orientation, p.angular_velocity[i],
+                                                p.angular_acceleration[i], dt);
+    }
   });
   evaluate();
-  for_each_index(p.size(),
-                 [&](std::size_t i) { integ.post_force(p.velocity[i], p.acceleration[i], dt); });
+  for_each_index(p.size(), threads, [&](std::size_t i) {
+    integ.post_force(p.velocity[i], p.acceleration[i], dt);
+    if (rot)
+      integ.post_force(p.angular_velocity[i], p.angular_acceleration[i], dt);
+  });
 }
 
 // What the staged schemes share: step() over all particles, and stages that do nothing unless
@@ -34,47 +55,57 @@ template <class Scheme> struct Staged {
   static constexpr bool staged = true;
   void prepare(const Particles&) {}
   void post_force(Vec3&, const Vec3&, double) const {}
-  template <class Evaluate> void step(Particles& p, double dt, Evaluate&& evaluate) {
-    staged_step(static_cast<Scheme&>(*this), p, dt, evaluate);
+  template <class Evaluate> void step(Particles& p, double dt, int threads, Evaluate&& evaluate) {
+    staged_step(static_cast<Scheme&>(*this), p, dt, threads, evaluate);
   }
 };
 
-// Semi-implicit (symplectic) Euler, MFIX EULER: v += dt a(n); x += dt v(n+1).
+// Semi-implicit (symplectic) Euler, MFIX EULER: u += dt a(n); q += dt u(n+1).
 struct SymplecticEuler : Staged<SymplecticEuler> {
   static constexpr const char* name = "symplectic_euler";
-  void pre_force(std::size_t, Vec3& x, Vec3& v, const Vec3& a, double dt) const {
-    v += dt * a;
-    x += dt * v;
+  template <Block B> void pre_force(std::size_t, Vec3& q, Vec3& u, const Vec3& a, double dt) const {
+    u += dt * a;
+    if constexpr (B == Block::Translation)
+      q += dt * u;
   }
 };
 
-// Velocity Verlet, LAMMPS/LIGGGHTS fix nve/sphere: half kick, drift, forces, half kick. The
-// forces see the half-step velocity, as in those codes, so the dashpot is first order in dt.
+// Velocity Verlet, LAMMPS/LIGGGHTS fix nve/sphere: half kick, drift, forces, half kick (the
+// angular velocity gets the same two half kicks). The forces see the half-step velocity, as in
+// those codes, so the dashpot is first order in dt.
 struct VelocityVerlet : Staged<VelocityVerlet> {
   static constexpr const char* name = "velocity_verlet";
-  void pre_force(std::size_t, Vec3& x, Vec3& v, const Vec3& a, double dt) const {
-    v += 0.5 * dt * a;
-    x += dt * v;
+  template <Block B> void pre_force(std::size_t, Vec3& q, Vec3& u, const Vec3& a, double dt) const {
+    u += 0.5 * dt * a;
+    if constexpr (B == Block::Translation)
+      q += dt * u;
   }
-  void post_force(Vec3& v, const Vec3& a, double dt) const { v += 0.5 * dt * a; }
+  void post_force(Vec3& u, const Vec3& a, double dt) const { u += 0.5 * dt * a; }
 };
 
-// MFIX ADAMS_BASHFORTH: v(n+1) = v(n) + dt/2 (3 a(n) - a(n-1)); x(n+1) = x(n) + dt/2 (v(n) +
-// v(n+1)); on the first step a(n-1) = a(n). Keeps a(n-1) as its own state.
+// MFIX ADAMS_BASHFORTH: u(n+1) = u(n) + dt/2 (3 a(n) - a(n-1)); q(n+1) = q(n) + dt/2 (u(n) +
+// u(n+1)); on the first step a(n-1) = a(n). Keeps a(n-1) of each block as its own state (MFIX
+// advances the angular velocity the same way).
 struct AdamsBashforthMfix : Staged<AdamsBashforthMfix> {
   static constexpr const char* name = "adams_bashforth_mfix";
-  std::vector<Vec3> previous_acceleration;
+  std::vector<Vec3> previous_acceleration;         // a(n-1), translation
+  std::vector<Vec3> previous_angular_acceleration; // alpha(n-1), rotation
 
   void prepare(const Particles& p) {
     if (previous_acceleration.size() != p.size())
       previous_acceleration = p.acceleration; // first step: a(n-1) = a(n)
+    if (p.rotates() && previous_angular_acceleration.size() != p.size())
+      previous_angular_acceleration = p.angular_acceleration;
   }
-  void pre_force(std::size_t i, Vec3& x, Vec3& v, const Vec3& a, double dt) {
+  template <Block B> void pre_force(std::size_t i, Vec3& q, Vec3& u, const Vec3& a, double dt) {
+    Vec3& previous =
+        B == Block::Translation ? previous_acceleration[i] : previous_angular_acceleration[i];
     const double h = 0.5 * dt;
-    const Vec3 v_old = v;
-    v += h * (3.0 * a - previous_acceleration[i]);
-    x += h * (v_old + v);
-    previous_acceleration[i] = a;
+    const Vec3 u_old = u;
+    u += h * (3.0 * a - previous);
+    if constexpr (B == Block::Translation)
+      q += h * (u_old + u);
+    previous = a;
   }
 };
 
@@ -85,81 +116,108 @@ struct AdamsBashforthMfix : Staged<AdamsBashforthMfix> {
 // substep is taken to just past it, and the next one starts with the new set. Free flight
 // under gravity is integrated exactly. Works for any number of particles and any law: the
 // events are found from the contacts themselves (for pairs this needs a neighbour list with a
-// skin, which compose gives it). Four force evaluations per step without an event, about 45
-// RK4 substeps per event.
+// skin, which compose gives it). It integrates the state in first-order form (state.hpp), so
+// rotation is integrated with translation. Four force evaluations per step without an event,
+// about 45 RK4 substeps per event.
 struct EventRk4 {
   static constexpr const char* name = "event_rk4";
   static constexpr bool staged = false;
-  std::vector<Vec3> x0, v0, a0, kx, kv, ax, av; // kept between steps: no allocation per step
+  // Per first-order pair: the start values and rates, the current stage's rates and their
+  // weighted sum; kept between steps, so no allocation per step.
+  struct Buffers {
+    std::vector<Vec3> y0, r0, k, sum;
+  };
+  std::vector<Buffers> buf;
 
-  template <class System> void rk4(Particles& p, double h, System& sys) {
-    const std::size_t n = p.size();
-    // k1 from the accelerations already at the start state.
-    kx = p.velocity;
-    kv = p.acceleration;
-    ax = kx;
-    av = kv;
+  template <class System> void rk4(OdeState& ode, double h, System& sys) {
+    // k1 from the rates already at the start state.
+    for (std::size_t b = 0; b < ode.size(); ++b) {
+      buf[b].k = *ode[b].rate;
+      buf[b].sum = buf[b].k;
+    }
     const double c[3] = {0.5 * h, 0.5 * h, h}, w[3] = {2.0, 2.0, 1.0};
     for (int s = 0; s < 3; ++s) {
-      for (std::size_t i = 0; i < n; ++i) {
-        p.position[i] = x0[i] + c[s] * kx[i];
-        p.velocity[i] = v0[i] + c[s] * kv[i];
+      for (std::size_t b = 0; b < ode.size(); ++b) {
+        std::vector<Vec3>& y = *ode[b].value;
+        for (std::size_t i = 0; i < y.size(); ++i)
+          y[i] = buf[b].y0[i] + c[s] * buf[b].k[i];
       }
       sys();
-      for (std::size_t i = 0; i < n; ++i) {
-        kx[i] = p.velocity[i];
-        kv[i] = p.acceleration[i];
-        ax[i] += w[s] * kx[i];
-        av[i] += w[s] * kv[i];
+      for (std::size_t b = 0; b < ode.size(); ++b) {
+        const std::vector<Vec3>& r = *ode[b].rate;
+        for (std::size_t i = 0; i < r.size(); ++i) {
+          buf[b].k[i] = r[i];
+          buf[b].sum[i] += w[s] * buf[b].k[i];
+        }
       }
     }
-    for (std::size_t i = 0; i < n; ++i) {
-      p.position[i] = x0[i] + h / 6.0 * ax[i];
-      p.velocity[i] = v0[i] + h / 6.0 * av[i];
+    for (std::size_t b = 0; b < ode.size(); ++b) {
+      std::vector<Vec3>& y = *ode[b].value;
+      for (std::size_t i = 0; i < y.size(); ++i)
+        y[i] = buf[b].y0[i] + h / 6.0 * buf[b].sum[i];
     }
-    sys(); // accelerations at the end state (still frozen)
+    sys(); // rates at the end state (still frozen)
   }
 
-  template <class System> void step(Particles& p, double dt, System&& sys) {
+  template <class System> void step(Particles& p, double dt, int /*threads*/, System&& sys) {
+    OdeState ode = ode_pairs(p);
+    buf.resize(ode.size());
     double remaining = dt;
     bool first = true, settled = false;
     while (remaining > 0.0) {
       sys.freeze();
-      // On entry the accelerations are those of the touching set, which is the frozen one; after
-      // an event they are the old set's and must be taken again.
+      // On entry the rates are those of the touching set, which is the frozen one; after an
+      // event they are the old set's and must be taken again.
       if (!first)
         sys();
       first = false;
-      x0 = p.position;
-      v0 = p.velocity;
-      a0 = p.acceleration;
+      for (std::size_t b = 0; b < ode.size(); ++b) {
+        buf[b].y0 = *ode[b].value;
+        buf[b].r0 = *ode[b].rate;
+      }
       const auto restart = [&] {
-        p.position = x0;
-        p.velocity = v0;
-        p.acceleration = a0;
+        for (std::size_t b = 0; b < ode.size(); ++b)
+          *ode[b].value = buf[b].y0;
+        for (std::size_t b = 0; b < ode.size(); ++b)
+          *ode[b].rate = buf[b].r0;
       };
-      rk4(p, remaining, sys);
+      rk4(ode, remaining, sys);
       if (!sys.changed()) {
-        settled = true; // the frozen set is the touching set at the end: accelerations agree
+        settled = true; // the frozen set is the touching set at the end: rates agree
         break;
       }
       double lo = 0.0, hi = remaining;
       while (hi - lo > 1e-13 * dt) {
         const double mid = 0.5 * (lo + hi);
         restart();
-        rk4(p, mid, sys);
+        rk4(ode, mid, sys);
         (sys.changed() ? hi : lo) = mid;
       }
       restart();
-      rk4(p, hi, sys); // just past the event, the old set continued across it
+      rk4(ode, hi, sys); // just past the event, the old set continued across it
       remaining -= hi;
       if (remaining <= 1e-13 * dt)
         break;
     }
     sys.unfreeze();
     if (!settled)
-      sys(); // accelerations of the touching set at the new state
+      sys(); // rates of the touching set at the new state
   }
 };
+
+// Calls f(Integrator{}) with the scheme of that kind: the one place a kind becomes a type.
+template <class F> decltype(auto) with_integrator(IntegratorKind kind, F&& f) {
+  switch (kind) {
+  case IntegratorKind::SymplecticEuler:
+    return f(SymplecticEuler{});
+  case IntegratorKind::AdamsBashforthMfix:
+    return f(AdamsBashforthMfix{});
+  case IntegratorKind::EventRk4:
+    return f(EventRk4{});
+  case IntegratorKind::VelocityVerlet:
+    break;
+  }
+  return f(VelocityVerlet{});
+}
 
 } // namespace vdem

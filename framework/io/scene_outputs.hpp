@@ -1,9 +1,9 @@
 #pragma once
 // The outputs a scene declares (VTK series, trajectory CSV), driven at their cadences by an
 // observer of the run. A scene without outputs builds none of this.
-#include "core/scene.hpp"
 #include "io/trajectory_csv.hpp"
 #include "io/vtk_output.hpp"
+#include "scene/scene.hpp"
 
 #include <memory>
 #include <optional>

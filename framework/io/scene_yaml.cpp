@@ -1,7 +1,7 @@
 #include "io/scene_yaml.hpp"
 #include "io/yaml_reader.hpp"
 
-#include "core/simulation.hpp"
+#include "scene/properties.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -46,7 +46,7 @@ void read_materials(const YamlReader& r, const YAML::Node& n, Scene& s) {
 
 void read_contact(const YamlReader& r, const YAML::Node& n, Scene& s) {
   r.allow_keys(n, "contact", {"law", "k_n", "e_n", "wall", "end_of_contact"});
-  ContactModel& c = s.contact;
+  ContactSpec& c = s.contact;
   if (n["law"]) {
     const std::string law = r.text(n["law"], "contact.law");
     if (law == "linear_spring_dashpot")

@@ -1,7 +1,7 @@
 #pragma once
 // Scene files in YAML. Every problem in a file is reported as a one-line error naming the file, the
 // key and what is wrong (with the line number where yaml-cpp knows it).
-#include "core/scene.hpp"
+#include "scene/scene.hpp"
 
 #include "io/yaml_reader.hpp"
 

@@ -1,6 +1,6 @@
 #pragma once
 // A plain-text trajectory: one row per particle per output frame (time, id, position, velocity).
-#include "core/particles.hpp"
+#include "base/particles.hpp"
 
 #include <cstdio>
 #include <string>

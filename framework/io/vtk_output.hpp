@@ -4,8 +4,8 @@
 // source), and the walls as polygons in walls.vtp. Each frame is written to a temporary name and
 // renamed, and the collection is rewritten (also by rename) after every frame, so a run that
 // stops early leaves a .pvd whose every listed frame exists and is whole.
-#include "core/particles.hpp"
-#include "core/scene.hpp"
+#include "base/particles.hpp"
+#include "scene/scene.hpp"
 #include "walls/plane.hpp"
 
 #include <string>

@@ -2,7 +2,8 @@
 // Reading YAML input with one-line errors: every problem becomes an InputError naming the file,
 // the key path (for example "contact.k_n" or "particles[2].radius") and what is wrong, with the
 // line number where yaml-cpp knows it. Shared by scene files and verification case files.
-#include "core/particles.hpp"
+#include "base/errors.hpp"
+#include "base/particles.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -15,19 +16,6 @@
 #include <string>
 
 namespace vdem {
-
-class InputError : public std::runtime_error {
-public:
-  InputError(const std::string& file, const std::string& key, const std::string& problem,
-             int line = -1)
-      : std::runtime_error(line >= 0 ? fmt::format("{}:{}: {}: {}", file, line + 1, key, problem)
-                                     : fmt::format("{}: {}: {}", file, key, problem)),
-        key_(key) {}
-  const std::string& key() const { return key_; }
-
-private:
-  std::string key_;
-};
 
 // Reads one YAML tree and turns every problem into an InputError naming the key path.
 class YamlReader {

@@ -1,6 +1,6 @@
 #include "neighbor/neighbor_search.hpp"
 
-#include "core/parallel.hpp"
+#include "base/parallel.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -88,13 +88,55 @@ void build_half_list_all_pairs(const Particles& p, double skin, HalfList& list) 
   }
 }
 
-bool VerletListSearch::update(const Particles& p) {
+namespace {
+constexpr std::pair<NeighborMethod, const char*> kMethods[] = {
+    {NeighborMethod::None, "none"},
+    {NeighborMethod::AllPairs, "all_pairs"},
+    {NeighborMethod::CellList, "cell_list"},
+    {NeighborMethod::VerletList, "verlet_list"},
+};
+} // namespace
+
+std::optional<NeighborMethod> neighbor_method_from_string(const std::string& name) {
+  for (const auto& [method, n] : kMethods)
+    if (name == n)
+      return method;
+  return std::nullopt;
+}
+
+const char* to_string(NeighborMethod method) {
+  for (const auto& [m, n] : kMethods)
+    if (m == method)
+      return n;
+  return "?";
+}
+
+std::string neighbor_method_names() {
+  std::string names;
+  for (const auto& [method, n] : kMethods)
+    names += (names.empty() ? "" : ", ") + std::string(n);
+  return names;
+}
+
+bool AllPairsSearch::update(const Particles& p, int) {
+  build_half_list_all_pairs(p, 0.0, list_);
+  ++builds_;
+  return true;
+}
+
+bool CellListSearch::update(const Particles& p, int) {
+  build_half_list(p, 0.0, grid_, list_);
+  ++builds_;
+  return true;
+}
+
+bool VerletListSearch::update(const Particles& p, int threads) {
   bool rebuild = builds_ == 0 || built_at_.size() != p.size();
   if (!rebuild) {
     double worst = 0.0; // largest squared displacement since the last build
     const std::size_t n = p.size();
-    if (n >= kParallelMinParticles) {
-#pragma omp parallel for schedule(static) reduction(max : worst)
+    if (runs_parallel(n, threads)) {
+#pragma omp parallel for schedule(static) reduction(max : worst) num_threads(threads)
       for (std::size_t i = 0; i < n; ++i)
         worst = std::max(worst, (p.position[i] - built_at_[i]).squaredNorm());
     } else {
@@ -109,6 +151,20 @@ bool VerletListSearch::update(const Particles& p) {
   built_at_ = p.position;
   ++builds_;
   return true;
+}
+
+std::unique_ptr<NeighborSearch> make_neighbor_search(NeighborMethod method, double skin) {
+  switch (method) {
+  case NeighborMethod::None:
+    return nullptr;
+  case NeighborMethod::AllPairs:
+    return std::make_unique<AllPairsSearch>();
+  case NeighborMethod::CellList:
+    return std::make_unique<CellListSearch>();
+  case NeighborMethod::VerletList:
+    break;
+  }
+  return std::make_unique<VerletListSearch>(skin);
 }
 
 } // namespace vdem

@@ -6,9 +6,12 @@
 //  - VerletList: cells with a skin, pairs within r_i + r_j + skin, rebuilt as soon as any
 //                particle has moved more than half the skin since the last build, so no contact
 //                is ever missed (two particles close by at most one skin between builds).
-#include "core/particles.hpp"
+#include "base/particles.hpp"
 
 #include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace vdem {
@@ -43,63 +46,64 @@ void build_half_list_all_pairs(const Particles& p, double skin, HalfList& list);
 
 enum class NeighborMethod { None, AllPairs, CellList, VerletList };
 
-struct NoPairSearch {
-  static constexpr bool has_pairs = false;
-  static constexpr const char* name = "none";
-};
+// The names scene files and `vdem bench` use, one table for both.
+std::optional<NeighborMethod> neighbor_method_from_string(const std::string& name);
+const char* to_string(NeighborMethod method);
+std::string neighbor_method_names(); // "none, all_pairs, cell_list, verlet_list"
 
-// A search that builds its list afresh at every step, with no skin: `Build` says how.
-template <class Build> class EveryStepSearch {
+// A neighbour search, chosen once per run: the contact loop asks it once per force evaluation
+// to bring its list up to date (one virtual call per step), then walks the list itself.
+class NeighborSearch {
 public:
-  static constexpr bool has_pairs = true;
-  static constexpr const char* name = Build::name;
-  bool update(const Particles& p) {
-    build_(p, list_);
-    ++builds_;
-    return true;
-  }
+  virtual ~NeighborSearch() = default;
+  virtual NeighborMethod method() const = 0;
+  const char* name() const { return to_string(method()); }
+  // Brings the list up to date for these positions; true when it was rebuilt. Loops over the
+  // particles run on `threads` threads.
+  virtual bool update(const Particles& p, int threads) = 0;
+  // Pairs may come within this distance of touching before the list is rebuilt, m.
+  virtual double skin() const { return 0.0; }
   const HalfList& pairs() const { return list_; }
-  double skin() const { return 0.0; }
   long builds() const { return builds_; }
 
-private:
-  Build build_;
+protected:
   HalfList list_;
   long builds_ = 0;
 };
 
-struct AllPairsBuild {
-  static constexpr const char* name = "all_pairs";
-  void operator()(const Particles& p, HalfList& list) { build_half_list_all_pairs(p, 0.0, list); }
-};
-
-struct CellListBuild {
-  static constexpr const char* name = "cell_list";
-  CellGrid grid;
-  void operator()(const Particles& p, HalfList& list) { build_half_list(p, 0.0, grid, list); }
-};
-
-using AllPairsSearch = EveryStepSearch<AllPairsBuild>;
-using CellListSearch = EveryStepSearch<CellListBuild>;
-
-class VerletListSearch {
+// Every pair, rebuilt every step: the reference, for tiny N.
+class AllPairsSearch final : public NeighborSearch {
 public:
-  static constexpr bool has_pairs = true;
-  static constexpr const char* name = "verlet_list";
+  NeighborMethod method() const override { return NeighborMethod::AllPairs; }
+  bool update(const Particles& p, int threads) override;
+};
+
+// Linked cells, rebuilt every step without a skin.
+class CellListSearch final : public NeighborSearch {
+public:
+  NeighborMethod method() const override { return NeighborMethod::CellList; }
+  bool update(const Particles& p, int threads) override;
+
+private:
+  CellGrid grid_;
+};
+
+// Cells with a skin, rebuilt as soon as any particle has moved more than half the skin.
+class VerletListSearch final : public NeighborSearch {
+public:
   explicit VerletListSearch(double skin) : skin_(skin) {}
-  // Rebuilds if needed; true when it did.
-  bool update(const Particles& p);
-  const HalfList& pairs() const { return list_; }
-  double skin() const { return skin_; }
-  long builds() const { return builds_; }
+  NeighborMethod method() const override { return NeighborMethod::VerletList; }
+  bool update(const Particles& p, int threads) override;
+  double skin() const override { return skin_; }
 
 private:
   double skin_;
   CellGrid grid_;
-  HalfList list_;
   std::vector<Vec3> built_at_;
-  long builds_ = 0;
 };
+
+// The search for a method (null for None: no pair contacts); skin is the Verlet list's.
+std::unique_ptr<NeighborSearch> make_neighbor_search(NeighborMethod method, double skin);
 
 // ---- inline ----
 

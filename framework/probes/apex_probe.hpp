@@ -1,6 +1,6 @@
 #pragma once
 // Records the apex heights of one particle's bounces (height measured against gravity).
-#include "core/particles.hpp"
+#include "base/particles.hpp"
 
 #include <algorithm>
 #include <cstddef>

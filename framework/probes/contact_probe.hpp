@@ -2,7 +2,7 @@
 // Follows one contact (a pair of particles, or a particle and a wall) through a collision: its
 // start and end (interpolated between steps), the largest overlap and force, and the normal
 // velocities before and after.
-#include "core/particles.hpp"
+#include "base/particles.hpp"
 #include "walls/plane.hpp"
 
 #include <algorithm>

@@ -1,7 +1,7 @@
 #pragma once
 // Infinite plane walls. The normal points into the domain, so a particle centre inside the domain
 // has a positive signed distance and the wall overlap is radius - distance.
-#include "core/particles.hpp"
+#include "base/particles.hpp"
 
 #include <array>
 #include <string>

@@ -1,6 +1,6 @@
 #pragma once
 // Reference solutions for a sphere bouncing on a rigid floor under gravity.
-#include "forces/linear_spring_dashpot.hpp"
+#include "contact/linear_spring_dashpot.hpp"
 
 #include <vector>
 

@@ -1,6 +1,6 @@
 #include "analytic/stacked_particles.hpp"
 
-#include "forces/linear_spring_dashpot.hpp"
+#include "contact/linear_spring_dashpot.hpp"
 
 #include <array>
 #include <cmath>

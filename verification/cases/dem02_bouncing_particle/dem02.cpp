@@ -2,7 +2,7 @@
 #include "dem02.hpp"
 
 #include "analytic/bounce.hpp"
-#include "core/simulation.hpp"
+#include "simulation/simulation.hpp"
 #include "io/scene_yaml.hpp"
 #include "io/yaml_reader.hpp"
 #include "probes/apex_probe.hpp"

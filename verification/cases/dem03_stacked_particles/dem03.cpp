@@ -2,7 +2,7 @@
 #include "dem03.hpp"
 
 #include "analytic/stacked_particles.hpp"
-#include "core/simulation.hpp"
+#include "simulation/simulation.hpp"
 #include "harness/case_config.hpp"
 #include "io/scene_yaml.hpp"
 

@@ -3,10 +3,11 @@
 #include "impact/impact_case.hpp"
 
 #include "analytic/impact.hpp"
-#include "core/simulation.hpp"
+#include "contact/hertz.hpp"
 #include "harness/case_config.hpp"
 #include "io/scene_yaml.hpp"
 #include "probes/contact_probe.hpp"
+#include "simulation/simulation.hpp"
 
 #include <fmt/format.h>
 

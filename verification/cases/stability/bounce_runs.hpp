@@ -1,7 +1,7 @@
 #pragma once
 // What the stability cases share: DEM02's particle and box with a chosen contact, integrator and
 // step, run for a number of bounces, an instability caught and kept as a result.
-#include "core/simulation.hpp"
+#include "simulation/simulation.hpp"
 #include "harness/case.hpp"
 #include "io/scene_yaml.hpp"
 #include "probes/apex_probe.hpp"

@@ -1,6 +1,6 @@
 #include "stability/stability_map.hpp"
 
-#include "core/stability.hpp"
+#include "scene/stability.hpp"
 #include "stability/bounce_runs.hpp"
 
 #include <fmt/format.h>

@@ -1,7 +1,7 @@
 // STAB_DAMPED: near-critical damping. See README.md beside this file.
 #include "stability_damped.hpp"
 
-#include "core/stability.hpp"
+#include "scene/stability.hpp"
 #include "stability/bounce_runs.hpp"
 #include "stability/stability_case.hpp"
 

@@ -1,7 +1,7 @@
 // STAB_ELASTIC: e_n = 1 for 1000 bounces. See README.md beside this file.
 #include "stability_elastic.hpp"
 
-#include "core/stability.hpp"
+#include "scene/stability.hpp"
 #include "stability/bounce_runs.hpp"
 #include "stability/stability_case.hpp"
 

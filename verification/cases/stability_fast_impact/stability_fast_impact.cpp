@@ -1,7 +1,7 @@
 // STAB_FAST: fast impacts are refused, or resolved, or detected; never silent.
 #include "stability_fast_impact.hpp"
 
-#include "core/stability.hpp"
+#include "scene/stability.hpp"
 #include "stability/bounce_runs.hpp"
 #include "stability/stability_case.hpp"
 

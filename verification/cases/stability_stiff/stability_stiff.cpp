@@ -3,7 +3,7 @@
 
 #include <numbers>
 
-#include "core/stability.hpp"
+#include "scene/stability.hpp"
 #include "stability/bounce_runs.hpp"
 #include "stability/stability_case.hpp"
 

@@ -1,13 +1,15 @@
-#include "core/stability.hpp"
+#include "scene/stability.hpp"
 
-#include "core/simulation.hpp"
 #include "integrators/integrators.hpp"
+#include "scene/contact_models.hpp"
+#include "scene/properties.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <fmt/format.h>
 
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numbers>
 
 namespace vdem {
@@ -40,7 +42,7 @@ template <class Integrator> Eigen::MatrixXd step_matrix(double w_dt, double zeta
       void unfreeze() const {}
       bool changed() const { return false; }
     };
-    integ.step(p, w_dt, Oscillator{p, zeta});
+    integ.step(p, w_dt, 1, Oscillator{p, zeta});
     m(0, c) = p.position[0].x();
     m(1, c) = p.velocity[0].x();
     m(2, c) = p.acceleration[0].x();
@@ -93,31 +95,43 @@ double stability_limit(IntegratorKind integrator, double zeta) {
 
 StepAssessment assess_time_step(const Scene& s) {
   StepAssessment a;
-  if (s.contact.law != NormalLaw::LinearSpringDashpot || s.particles.empty())
+  if (s.particles.empty())
     return a;
   const Particles p = make_particles(s);
-  double m = std::numeric_limits<double>::infinity();
-  for (double mi : p.mass)
-    m = std::min(m, mi);
-  const auto consider = [&](double k, double e, double m_eff) {
-    const double w = std::sqrt(k / m_eff);
-    const double zeta = damping_ratio_from_restitution(e);
-    const double limit = stability_limit(s.integrator, zeta);
-    const double dt = resolve_time_step(s);
+  const double dt = resolve_time_step(s);
+  std::map<double, double> limits; // by damping ratio: each costs a scan and a bisection
+  const auto consider = [&](const LinearFrequency& f) {
+    if (!(f.omega0 > 0.0))
+      return; // no oscillation: nothing to resolve
+    auto it = limits.find(f.zeta);
+    if (it == limits.end())
+      it = limits.emplace(f.zeta, stability_limit(s.integrator, f.zeta)).first;
+    const double limit = it->second;
     // Keep the contact closest to its limit.
-    if (!a.applies || w * dt / limit > a.omega0_dt / a.limit) {
+    if (!a.applies || f.omega0 * dt / limit > a.omega0_dt / a.limit) {
       a.applies = true;
-      a.omega0 = w;
-      a.zeta = zeta;
-      a.omega0_dt = w * dt;
+      a.omega0 = f.omega0;
+      a.zeta = f.zeta;
+      a.omega0_dt = f.omega0 * dt;
       a.limit = limit;
-      a.max_stable_dt = limit / w;
+      a.max_stable_dt = limit / f.omega0;
     }
   };
-  if (!s.walls.empty())
-    consider(s.contact.k_n_wall, s.contact.e_n_wall, m);
-  if (scene_has_pair_contacts(s))
-    consider(s.contact.k_n, s.contact.e_n, 0.5 * m);
+  double fastest = 0.0;
+  for (const ParticleSpec& ps : s.particles)
+    fastest = std::max(fastest, reachable_speed(s, ps));
+  const bool walls = !s.walls.empty(), pairs = scene_has_pair_contacts(s);
+  with_contact_models(s, [&](const auto& models) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (walls)
+        consider(models.wall.linear_frequency({p.mass[i], p.radius[i], p.material[i], 0},
+                                              reachable_speed(s, s.particles[i])));
+      if (pairs)
+        consider(models.pair.linear_frequency(
+            {0.5 * p.mass[i], 0.5 * p.radius[i], p.material[i], p.material[i]}, 2.0 * fastest));
+    }
+    return 0;
+  });
   return a;
 }
 
@@ -130,15 +144,22 @@ std::string StepAssessment::describe(const Scene& s) const {
 
 double max_travel_per_step(const Scene& s) {
   const double dt = resolve_time_step(s);
-  const double g = s.gravity.norm();
-  const PlaneWall* floor = floor_wall(s);
   double worst = 0.0;
-  for (const ParticleSpec& ps : s.particles) {
-    const double fall =
-        floor ? std::max(0.0, floor->signed_distance(ps.position) - ps.radius) : 0.0;
-    worst = std::max(worst, std::sqrt(ps.velocity.squaredNorm() + 2.0 * g * fall) * dt / ps.radius);
-  }
+  for (const ParticleSpec& ps : s.particles)
+    worst = std::max(worst, reachable_speed(s, ps) * dt / ps.radius);
   return worst;
+}
+
+std::vector<std::string> stability_problems(const Scene& scene) {
+  std::vector<std::string> problems;
+  if (const StepAssessment a = assess_time_step(scene); !a.stable())
+    problems.push_back("unstable step: " + a.describe(scene));
+  if (const double travel = max_travel_per_step(scene); travel > kMaxTravelPerStep)
+    problems.push_back(fmt::format(
+        "fast impact: a particle can move {:.3g} radii in one step (more than {}), from its "
+        "initial speed and its fall to the floor: the step must be below {:.4g} s",
+        travel, kMaxTravelPerStep, resolve_time_step(scene) * kMaxTravelPerStep / travel));
+  return problems;
 }
 
 } // namespace vdem

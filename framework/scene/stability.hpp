@@ -4,11 +4,12 @@
 // spectral radius rho says how much an oscillation grows per step. A step is called stable when
 // an oscillation grows by at most 1 % over a natural half-period pi/omega0 (one contact), i.e.
 // rho^(pi / (omega0 dt)) <= 1.01: for velocity Verlet and symplectic Euler this is the classic
-// omega0 dt <= 2 (sqrt(1 + zeta^2) - zeta) (references.md section 4); MFIX's Adams-Bashforth,
+// omega0 dt <= 2 (sqrt(1 + zeta^2) - zeta) (doc/physics.md section 4); MFIX's Adams-Bashforth,
 // which grows at every step without damping, gets a finite practical limit.
-#include "core/scene.hpp"
+#include "scene/scene.hpp"
 
 #include <string>
+#include <vector>
 
 namespace vdem {
 
@@ -20,7 +21,7 @@ double growth_per_contact(IntegratorKind integrator, double w_dt, double zeta);
 double stability_limit(IntegratorKind integrator, double zeta);
 
 struct StepAssessment {
-  bool applies = false;   // false: no linear contact to judge (Hertz, or no contact possible)
+  bool applies = false;   // false: no contact possible, or none that can oscillate (at rest)
   double omega0 = 0.0;    // of the stiffest contact, rad/s
   double zeta = 0.0;      // its damping ratio
   double omega0_dt = 0.0; // the scene's step in those units
@@ -30,8 +31,11 @@ struct StepAssessment {
   std::string describe(const Scene& s) const; // one sentence naming the limit and the step needed
 };
 
-// The stiffest linear contact the scene can have (pairs: the lightest particle, m* = m/2; walls:
-// m* = m) against its integrator's limit.
+// The contact closest to its integrator's limit among those the scene can have: each particle
+// against the walls (m* = m, R* = r) and against a particle like itself (m* = m/2, R* = r/2),
+// each linearised by its law (contact/contact_law.hpp) at the fastest impact the scene allows
+// (reachable_speed; twice the fastest for a pair), which matters for laws that stiffen with
+// overlap (Hertz).
 StepAssessment assess_time_step(const Scene& scene);
 
 // Largest distance a particle can move in one step, over its radius, for the speed it starts
@@ -39,5 +43,9 @@ StepAssessment assess_time_step(const Scene& scene);
 double max_travel_per_step(const Scene& scene);
 constexpr double kMaxTravelPerStep =
     0.2; // of the radius: beyond, contacts are resolved too coarsely
+
+// What the stability check finds wrong with a scene's step (empty: nothing). compose refuses
+// such a scene under the Refuse policy; the command line prints them under Warn.
+std::vector<std::string> stability_problems(const Scene& scene);
 
 } // namespace vdem

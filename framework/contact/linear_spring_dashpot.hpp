@@ -1,8 +1,12 @@
 #pragma once
-// Linear spring-dashpot (LSD) normal contact, with the dashpot set from a target restitution
-// (references.md section 2; MFIX check_solids_dem, LIGGGHTS normal_model_hooke).
+// Linear spring-dashpot (LSD) normal contact, with the dashpot set from a target restitution as
+// MFIX (check_solids_dem) and LIGGGHTS (normal_model_hooke) set it; derivation in doc/physics.md
+// section 1.
+#include "contact/contact_law.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace vdem {
 
@@ -20,6 +24,7 @@ double restitution_from_damping(double eta_n, double m_eff, double k_n);
 double collision_time(double k_n, double eta_n, double m_eff);
 
 struct LinearSpringDashpot {
+  static constexpr const char* name = "linear_spring_dashpot";
   // A frozen contact (event-locating integrators) may act slightly past zero overlap: the linear
   // law continues there smoothly.
   static constexpr bool continues_below_zero = true;
@@ -38,11 +43,27 @@ struct LinearSpringDashpot {
     const double f = k_n * delta + eta(m_eff) * delta_rate;
     return end == EndOfContact::Clamp ? std::max(f, 0.0) : f;
   }
-  // The signature every normal law shares (the contact loop calls this one).
-  double force(double delta, double delta_rate, double m_eff, double /*r_eff*/, int /*a*/,
-               int /*b*/) const {
-    return force(delta, delta_rate, m_eff);
+
+  // The NormalLaw interface (contact/contact_law.hpp).
+  double normal_force(double delta, double rate, const PairProperties& pp) const {
+    return force(delta, rate, pp.m_eff);
+  }
+  double stored_energy(double delta, const PairProperties&) const {
+    return 0.5 * k_n * delta * delta;
+  }
+  // Power not stored by the spring: the dashpot's, or the spring's release while clamped.
+  double dissipation(double delta, double rate, const PairProperties& pp) const {
+    return (force(delta, rate, pp.m_eff) - k_n * delta) * rate;
+  }
+  LinearFrequency linear_frequency(const PairProperties& pp, double /*impact_speed*/) const {
+    const double omega0 = std::sqrt(k_n / pp.m_eff);
+    return {omega0, eta(pp.m_eff) / (2.0 * pp.m_eff * omega0)};
+  }
+  // The undamped half-period pi / omega0, whatever the speed.
+  double collision_time(const PairProperties& pp, double /*impact_speed*/) const {
+    return std::numbers::pi / std::sqrt(k_n / pp.m_eff);
   }
 };
+static_assert(NormalContactLaw<LinearSpringDashpot>);
 
 } // namespace vdem

@@ -1,8 +1,10 @@
 #pragma once
 // A scene is plain data: what to simulate, as declared in a scene file. It knows nothing of
-// stepping; core/simulation.hpp composes a Simulation from it.
-#include "core/particles.hpp"
-#include "forces/linear_spring_dashpot.hpp"
+// stepping; simulation/simulation.hpp composes a Simulation from it, and scene/properties.hpp
+// derives what follows from it (particles, the time step, the search).
+#include "base/particles.hpp"
+#include "contact/linear_spring_dashpot.hpp"
+#include "integrators/integrators.hpp"
 #include "neighbor/neighbor_search.hpp"
 #include "walls/plane.hpp"
 
@@ -24,7 +26,7 @@ enum class NormalLaw { LinearSpringDashpot, Hertz };
 
 // Contact parameters: one set for particle-particle pairs and one for particle-wall contacts
 // (MFIX's KN/DES_EN_INPUT and KN_W/DES_EN_WALL_INPUT).
-struct ContactModel {
+struct ContactSpec {
   NormalLaw law = NormalLaw::LinearSpringDashpot;
   double k_n = 0.0;      // N/m, particle-particle
   double e_n = 1.0;      // particle-particle restitution, in (0, 1]
@@ -47,8 +49,6 @@ struct ParticleSpec {
   double radius = 0.0;
   int material = 0;
 };
-
-enum class IntegratorKind { SymplecticEuler, VelocityVerlet, AdamsBashforthMfix, EventRk4 };
 
 struct TimeStepSpec {
   enum class Kind {
@@ -89,11 +89,12 @@ struct Scene {
   std::string source; // file it was read from, for messages
   Vec3 gravity = Vec3::Zero();
   std::vector<Material> materials;
-  ContactModel contact;
+  ContactSpec contact;
   std::vector<PlaneWall> walls;
   std::vector<ParticleSpec> particles;
   NeighborSearchSpec neighbor_search;
-  int threads = 0; // force-loop threads; 0: OpenMP's default (OMP_NUM_THREADS)
+  int threads = 0; // threads of the particle and contact loops; 0: OpenMP's default
+                   // (OMP_NUM_THREADS), read once when the scene is composed
   bool allow_initial_wall_overlap = false; // set-ups that start compressed (MFIX DEM03)
   // Before a run: the step against the stiffest contact's stability limit, and the distance a
   // particle can travel in a step. Refuse (an input error), warn, or skip.
@@ -115,11 +116,5 @@ inline const PlaneWall* floor_wall(const Scene& s) {
       return &w;
   return nullptr;
 }
-
-const char* to_string(IntegratorKind k);
-std::optional<IntegratorKind> integrator_from_string(const std::string& name);
-std::vector<std::string> integrator_names();
-std::optional<NeighborMethod> neighbor_method_from_string(const std::string& name);
-std::string neighbor_method_names(); // "none, all_pairs, cell_list, verlet_list"
 
 } // namespace vdem

@@ -1,27 +1,22 @@
 #pragma once
-// The step loop, templated on the integrator and the force model so that both are fixed at
-// compile time inside it. Checks after every step that the run is still physical and stops with
-// an InstabilityError that says what went wrong.
-#include "core/parallel.hpp"
-#include "core/particles.hpp"
+// The step loop, templated on the integrator alone, which its per-particle loops inline. The
+// forces are a ForceField (contact/contact_forces.hpp): one virtual call per force evaluation,
+// the contact model and the search typed inside it. Checks after every step that the run is
+// still physical and stops with an InstabilityError that says what went wrong.
+#include "base/errors.hpp"
+#include "base/parallel.hpp"
+#include "base/particles.hpp"
+#include "contact/contact_forces.hpp"
 
 #include <fmt/format.h>
 
 #include <cmath>
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 #include <limits>
-#include <stdexcept>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace vdem {
-
-class InstabilityError : public std::runtime_error {
-public:
-  using std::runtime_error::runtime_error;
-};
 
 struct EngineLimits {
   // Kinetic energy above which the run is declared blown up, J (infinite = no check).
@@ -33,34 +28,33 @@ struct EngineLimits {
   std::string advice;
 };
 
-template <class Integrator, class Forces> class Engine {
+template <class Integrator> class Engine {
 public:
   using integrator_type = Integrator;
-  using forces_type = Forces;
 
-  Engine(Particles particles, Forces forces, double dt, EngineLimits limits)
-      : p_(std::move(particles)), forces_(std::move(forces)), dt_(dt), limits_(limits) {
+  Engine(Particles particles, std::unique_ptr<ForceField> forces, double dt, EngineLimits limits)
+      : p_(std::move(particles)), forces_(std::move(forces)), dt_(dt), limits_(limits),
+        threads_(forces_->threads()) {
     for (std::size_t i = 0; i < p_.size(); ++i) {
       const double v_max = limits_.max_travel_per_step * p_.radius[i] / dt_;
       max_speed2_.push_back(v_max * v_max);
     }
-    forces_.evaluate(p_);
+    forces_->evaluate(p_);
   }
 
   // Advances to t_end (or until observer(*this) returns false after a step).
   template <class Observer> void run(double t_end, Observer&& observer) {
-#ifdef _OPENMP
-    if (p_.size() >= kParallelMinParticles)
-      omp_set_num_threads(forces_.threads()); // every particle loop of this run uses these
-#endif
     const long last = static_cast<long>(std::llround((t_end - t0_) / dt_));
+    // A scene without pair contacts with a staged integrator takes each step particle by
+    // particle (fused_step); decided once per run.
+    const bool fused = Integrator::staged && forces_->per_particle() && !p_.rotates();
     while (steps_ < last) {
-      if constexpr (kFused) {
+      if (fused) {
         const Health h = fused_step();
         ++steps_;
         judge(h);
       } else {
-        integrator_.step(p_, dt_, System{this});
+        integrator_.step(p_, dt_, threads_, System{this});
         ++steps_;
         check_health();
       }
@@ -72,27 +66,16 @@ public:
     run(t_end, [](const Engine&) { return true; });
   }
 
-  double time() const {
-    return t0_ + static_cast<double>(steps_) * dt_;
-  }
-  long steps() const {
-    return steps_;
-  }
+  double time() const { return t0_ + static_cast<double>(steps_) * dt_; }
+  long steps() const { return steps_; }
   long force_evaluations() const { // after the initial one
     return evaluations_;
   }
-  double dt() const {
-    return dt_;
-  }
-  const Particles& particles() const {
-    return p_;
-  }
-  const Forces& forces() const {
-    return forces_;
-  }
-  static const char* integrator_name() {
-    return Integrator::name;
-  }
+  double dt() const { return dt_; }
+  const Particles& particles() const { return p_; }
+  const ForceField& forces() const { return *forces_; }
+  int threads() const { return threads_; }
+  static const char* integrator_name() { return Integrator::name; }
 
   double kinetic_energy() const {
     double e = 0.0;
@@ -107,18 +90,13 @@ private:
   struct System {
     Engine* e;
     void operator()() const {
-      e->forces_.evaluate(e->p_);
+      e->forces_->evaluate(e->p_);
       ++e->evaluations_;
     }
-    void freeze() const { e->forces_.freeze(e->p_); }
-    void unfreeze() const { e->forces_.unfreeze(); }
-    bool changed() const { return e->forces_.changed(e->p_); }
+    void freeze() const { e->forces_->freeze(e->p_); }
+    void unfreeze() const { e->forces_->unfreeze(); }
+    bool changed() const { return e->forces_->changed(e->p_); }
   };
-
-  // A scene without pair contacts with a staged integrator takes each step particle by
-  // particle: both stages, the particle's forces and its health terms in one pass, with the
-  // particle's state in registers. Same numbers as integrator_.step (see integrators.hpp).
-  static constexpr bool kFused = Integrator::staged && Forces::per_particle;
 
   // What the health checks add up over particles. A NaN or infinity in any velocity makes ke2
   // non-finite. Positions are not summed: every integrator moves them with finite velocities
@@ -130,9 +108,20 @@ private:
     bool too_fast = false;
   };
 
+  // Both stages, the particle's forces and its health terms in one pass, with the particle's
+  // state in registers. Same numbers as integrator_.step (see integrators.hpp). Rotation needs
+  // no place here: rotating particles take the staged loop (run).
   Health fused_step() {
+    if constexpr (!Integrator::staged) {
+      return {};
+    } else {
+      return fused_pass();
+    }
+  }
+  Health fused_pass() requires Integrator::staged {
     integrator_.prepare(p_);
-    forces_.begin_particle_pass(p_);
+    ForceField& forces = *forces_;
+    forces.begin_particle_pass(p_);
     const std::size_t n = p_.size();
     Vec3* const x = p_.position.data();
     Vec3* const v = p_.velocity.data();
@@ -141,10 +130,10 @@ private:
     const double* const v2_max = max_speed2_.data();
     const auto one = [&](std::size_t i, double& ke2, bool& too_fast, double& deepest) {
       Vec3 xi = x[i], vi = v[i];
-      integrator_.pre_force(i, xi, vi, a[i], dt_);
+      integrator_.template pre_force<Block::Translation>(i, xi, vi, a[i], dt_);
       x[i] = xi;
       v[i] = vi;
-      const Vec3 ai = forces_.particle_acceleration(p_, i, xi, deepest);
+      const Vec3 ai = forces.particle_acceleration(p_, i, xi, deepest);
       integrator_.post_force(vi, ai, dt_);
       v[i] = vi;
       a[i] = ai;
@@ -154,11 +143,11 @@ private:
     };
     Health h;
     double deepest = 0.0;
-    if (n >= kParallelMinParticles) {
+    if (runs_parallel(n, threads_)) {
       double ke2 = 0.0;
       bool too_fast = false;
 #pragma omp parallel for schedule(static) reduction(+ : ke2) reduction(|| : too_fast)           \
-    reduction(max : deepest)
+    reduction(max : deepest) num_threads(threads_)
       for (std::size_t i = 0; i < n; ++i)
         one(i, ke2, too_fast, deepest);
       h = {ke2, too_fast};
@@ -166,7 +155,7 @@ private:
       for (std::size_t i = 0; i < n; ++i)
         one(i, h.ke2, h.too_fast, deepest);
     }
-    forces_.end_particle_pass(deepest);
+    forces.end_particle_pass(deepest);
     ++evaluations_;
     return h;
   }
@@ -183,8 +172,9 @@ private:
       ke2_ += m[i] * v2;
       fast = fast || v2 > v2_max[i];
     };
-    if (n >= kParallelMinParticles) {
-#pragma omp parallel for schedule(static) reduction(+ : ke2) reduction(|| : too_fast)
+    if (runs_parallel(n, threads_)) {
+#pragma omp parallel for schedule(static) reduction(+ : ke2) reduction(|| : too_fast)           \
+    num_threads(threads_)
       for (std::size_t i = 0; i < n; ++i)
         one(i, ke2, too_fast);
     } else {
@@ -200,7 +190,7 @@ private:
     constexpr double kMax = std::numeric_limits<double>::max();
     const double ke = 0.5 * h.ke2;
     const bool healthy = (ke <= std::min(limits_.max_kinetic_energy, kMax)) & !h.too_fast &
-                         (forces_.deepest_wall_overlap_ratio() < 1.0);
+                         (forces_->deepest_wall_overlap_ratio() < 1.0);
     if (!healthy) [[unlikely]]
       diagnose(h);
   }
@@ -210,7 +200,7 @@ private:
       fail(first_non_finite(), true);
     if (h.too_fast)
       fail_too_fast();
-    if (forces_.deepest_wall_overlap_ratio() >= 1.0)
+    if (forces_->deepest_wall_overlap_ratio() >= 1.0)
       fail("a particle centre has crossed a wall (overlap >= radius): the step is too large for "
            "the contact stiffness or the impact speed");
     if (ke > limits_.max_kinetic_energy)
@@ -241,13 +231,14 @@ private:
   }
 
   Particles p_;
-  Forces forces_;
+  std::unique_ptr<ForceField> forces_;
   Integrator integrator_;
   double dt_;
   double t0_ = 0.0;
   long steps_ = 0;
   long evaluations_ = 0;
   EngineLimits limits_;
+  int threads_;                    // of every particle loop of this run
   std::vector<double> max_speed2_; // (max_travel_per_step r / dt)^2 per particle, (m/s)^2
 };
 

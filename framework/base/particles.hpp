@@ -1,0 +1,74 @@
+#pragma once
+// Particle data as a structure of arrays: each quantity is its own contiguous array, indexed by
+// particle slot. Ids are stable labels carried with the particle: slots may be reordered, and
+// whatever must follow a particle (contact history, output rows) is keyed by its id.
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <numbers>
+#include <vector>
+
+namespace vdem {
+
+using Vec3 = Eigen::Vector3d;
+
+struct Particles {
+  std::vector<Vec3> position;     // m
+  std::vector<Vec3> velocity;     // m/s
+  std::vector<Vec3> acceleration; // m/s^2, total (contacts + body forces), at the current state
+  std::vector<Vec3> force;        // N, contact forces only
+  std::vector<double> radius;     // m
+  std::vector<double> mass;       // kg
+  std::vector<double> inv_mass;   // 1/kg
+  std::vector<int> material;      // index into Scene::materials
+  std::vector<int> id;            // stable label
+  std::vector<int> contacts;      // number of contacts at the last force evaluation
+
+  // Rotation, carried only by scenes whose contact model exerts torques (empty otherwise). A
+  // sphere's orientation never enters its contacts, so only the angular velocity is integrated.
+  std::vector<Vec3> angular_velocity;     // rad/s
+  std::vector<Vec3> angular_acceleration; // rad/s^2, torque / I, at the current state
+  std::vector<Vec3> torque;               // N m, contact torques only
+  std::vector<double> inv_inertia;        // 1/(kg m^2), solid sphere: I = 2/5 m r^2
+
+  std::size_t size() const { return position.size(); }
+  bool rotates() const { return rotating_; }
+
+  void add(const Vec3& x, const Vec3& v, double r, double density, int material_index, int pid) {
+    const double m = density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    position.push_back(x);
+    velocity.push_back(v);
+    acceleration.push_back(Vec3::Zero());
+    force.push_back(Vec3::Zero());
+    radius.push_back(r);
+    mass.push_back(m);
+    inv_mass.push_back(1.0 / m);
+    material.push_back(material_index);
+    id.push_back(pid);
+    contacts.push_back(0);
+    if (rotating_)
+      add_rotation_of_last();
+  }
+
+  // Gives every particle a rotational state (at rest), from then on carried by add().
+  void enable_rotation() {
+    if (rotating_)
+      return;
+    rotating_ = true;
+    angular_velocity.clear();
+    for (std::size_t i = 0; i < size(); ++i)
+      add_rotation_of(i);
+  }
+
+private:
+  void add_rotation_of_last() { add_rotation_of(size() - 1); }
+  void add_rotation_of(std::size_t i) {
+    angular_velocity.push_back(Vec3::Zero());
+    angular_acceleration.push_back(Vec3::Zero());
+    torque.push_back(Vec3::Zero());
+    inv_inertia.push_back(1.0 / (0.4 * mass[i] * radius[i] * radius[i]));
+  }
+  bool rotating_ = false;
+};
+
+} // namespace vdem

@@ -1,0 +1,483 @@
+#pragma once
+// The contact loops. ForceField is what the engine sees of the forces: one virtual call per
+// force evaluation (or per particle near a wall, in the fused pass), never per contact.
+// ContactForces<Model> implements it for one contact model (contact/contact_law.hpp): the
+// particle-wall and particle-particle loops are written once, and the model's laws are inlined
+// into them. The neighbour search is asked once per evaluation to bring its half list up to
+// date; the loop walks the list whichever search built it. A model with per-contact history
+// keeps it in ContactHistory tables keyed by particle ids; a frictionless one keeps none.
+#include "base/parallel.hpp"
+#include "base/particles.hpp"
+#include "contact/contact_history.hpp"
+#include "contact/contact_law.hpp"
+#include "neighbor/neighbor_search.hpp"
+#include "walls/plane.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace vdem {
+
+class ForceField {
+public:
+  ForceField(std::vector<PlaneWall> walls, Vec3 gravity, std::unique_ptr<NeighborSearch> search,
+             int threads)
+      : walls_(std::move(walls)), gravity_(gravity), search_(std::move(search)),
+        threads_(threads < 1 ? 1 : threads) {
+    for (const PlaneWall& w : walls_) {
+      planes_.push_back({w.normal, w.normal.dot(w.point)});
+      max_abs_offset_ = std::max(max_abs_offset_, std::abs(planes_.back().offset));
+    }
+  }
+  virtual ~ForceField() = default;
+  ForceField(const ForceField&) = delete;
+  ForceField& operator=(const ForceField&) = delete;
+
+  // Sets p.force (contacts only), p.acceleration (force / m + g) and p.contacts; where the
+  // particles rotate, p.torque and p.angular_acceleration too.
+  virtual void evaluate(Particles& p) = 0;
+
+  // For event-locating integrators: freeze() fixes which contacts act, those touching now. While
+  // frozen, each of them acts with its law continued smoothly past zero overlap and no other
+  // does, so forces are smooth in the state; changed() says whether the set of touching contacts
+  // at the current state differs from the frozen one (a contact began or ended).
+  virtual void freeze(const Particles& p) = 0;
+  void unfreeze() { frozen_ = false; }
+  virtual bool changed(const Particles& p) const = 0;
+
+  // Energy held by the normal springs of every touching contact at this state, J.
+  virtual double normal_contact_energy(const Particles& p) const = 0;
+  // Whether the contact model exerts torques (then the particles must rotate).
+  virtual bool exerts_torque() const = 0;
+  virtual bool has_history() const = 0;
+
+  // Without pair contacts each particle's forces depend on its own state only, so a step can
+  // be taken particle by particle (Engine's fused pass): begin_particle_pass, then
+  // particle_acceleration for each particle in any order, then end_particle_pass.
+  bool per_particle() const { return !search_; }
+  void begin_particle_pass(const Particles& p) {
+    if (clearance2_.size() != p.size()) {
+      clearance2_.assign(p.size(), -1.0); // measure on first use
+      measured_at_.assign(p.size(), Vec3::Zero());
+      prepare_wall_entries(p);
+    }
+  }
+  // The acceleration of particle i at its state, which the caller has stored in p.position[i]
+  // and p.velocity[i] and passes in x (= p.position[i]) as well, so the common case needs no
+  // load of it; its walls' forces and contact count are written to p.force[i], p.contacts[i];
+  // deepest is raised to its largest overlap / radius.
+  // A particle that has moved less than its clearance (its smallest gap to any wall when last
+  // measured, less a rounding margin) since that measurement cannot touch a wall: its walls are
+  // skipped, and its force is exactly what the full loop would give (zero). A unit normal means
+  // a signed distance changes by at most the distance moved.
+  Vec3 particle_acceleration(Particles& p, std::size_t i, const Vec3& x, double& deepest) {
+    if ((x - measured_at_[i]).squaredNorm() < clearance2_[i]) [[likely]] {
+      p.force[i].setZero();
+      p.contacts[i] = 0;
+      return gravity_;
+    }
+    return wall_pass(p, i, deepest);
+  }
+  void end_particle_pass(double deepest) { deepest_wall_overlap_ratio_ = deepest; }
+
+  // Largest wall overlap / radius at the last evaluation; >= 1 means a centre crossed a wall.
+  double deepest_wall_overlap_ratio() const { return deepest_wall_overlap_ratio_; }
+  const std::vector<PlaneWall>& walls() const { return walls_; }
+  const Vec3& gravity() const { return gravity_; }
+  const NeighborSearch* search() const { return search_.get(); }
+  int threads() const { return threads_; }
+
+protected:
+  // Every wall against particle i and a new clearance; sets p.force[i], p.contacts[i] (and the
+  // torque where the particles rotate) and returns the acceleration. Out of line, and reading
+  // the state from p, so that the skip test above inlines into the step.
+  virtual Vec3 wall_pass(Particles& p, std::size_t i, double& deepest) = 0;
+  virtual void prepare_wall_entries(const Particles& p) = 0;
+
+  // A wall as the loops use it: 32 bytes, signed distance = normal . x - offset.
+  struct Plane {
+    Vec3 normal;
+    double offset;
+  };
+  // The one formula the contact loops use for a wall overlap (force, skip, candidates, touching
+  // set), so their tests of a contact agree to the last bit.
+  static double overlap(const Plane& w, const Vec3& x, double r) {
+    return r + w.offset - w.normal.dot(x);
+  }
+  // The clearance after a wall pass over particle i at x with smallest gap `gap`; the overlap
+  // formula's rounding is below 1e-15 of the magnitudes in it.
+  void set_clearance(std::size_t i, const Vec3& x, double r, double gap) {
+    const double clearance = gap - 1e-12 * (r + max_abs_offset_ + x.cwiseAbs().sum());
+    measured_at_[i] = x;
+    clearance2_[i] = clearance > 0.0 ? clearance * clearance : -1.0;
+  }
+
+  std::vector<PlaneWall> walls_;
+  std::vector<Plane> planes_; // walls_, compact
+  double max_abs_offset_ = 0.0;
+  Vec3 gravity_;
+  std::unique_ptr<NeighborSearch> search_; // null: no pair contacts
+  int threads_;
+  std::vector<Vec3> measured_at_;  // particle_acceleration: where each clearance was measured
+  std::vector<double> clearance2_; // and its square, m^2 (negative: measure at the next step)
+  bool frozen_ = false;
+  double deepest_wall_overlap_ratio_ = 0.0;
+};
+
+template <class Model> class ContactForces final : public ForceField {
+public:
+  using model_type = Model;
+  using State = typename Model::State;
+
+  // dt: the step, over which a model with history advances it at each evaluation.
+  ContactForces(Model pair_model, Model wall_model, std::vector<PlaneWall> walls, Vec3 gravity,
+                std::unique_ptr<NeighborSearch> search, int threads, double dt)
+      : ForceField(std::move(walls), gravity, std::move(search), threads),
+        pair_model_(std::move(pair_model)), wall_model_(std::move(wall_model)), dt_(dt) {}
+
+  void evaluate(Particles& p) override {
+    const std::size_t n = p.size();
+    deepest_wall_overlap_ratio_ = 0.0;
+    const bool rot = rotating(p);
+    if (search_) {
+      for_each_index(n, threads_, [&](std::size_t i) {
+        p.force[i].setZero();
+        p.contacts[i] = 0;
+        if (rot)
+          p.torque[i].setZero();
+      });
+      if (!frozen_)
+        refresh_lists(p);
+      for (std::size_t k = 0; k < wall_candidates_.size(); ++k)
+        wall_contact(p, wall_candidates_[k].particle, wall_candidates_[k].wall, k);
+      pair_contacts(p);
+      for_each_index(n, threads_, [&](std::size_t i) {
+        p.acceleration[i] = p.force[i] * p.inv_mass[i] + gravity_;
+        if (rot)
+          p.angular_acceleration[i] = p.torque[i] * p.inv_inertia[i];
+      });
+    } else if (frozen_) {
+      for (std::size_t i = 0; i < n; ++i) {
+        p.force[i].setZero();
+        p.contacts[i] = 0;
+        if (rot)
+          p.torque[i].setZero();
+        for (std::size_t w = 0; w < planes_.size(); ++w)
+          wall_contact(p, i, w, i * planes_.size() + w);
+        p.acceleration[i] = p.force[i] * p.inv_mass[i] + gravity_;
+        if (rot)
+          p.angular_acceleration[i] = p.torque[i] * p.inv_inertia[i];
+      }
+    } else {
+      begin_particle_pass(p);
+      double deepest = 0.0;
+      for (std::size_t i = 0; i < n; ++i)
+        p.acceleration[i] = particle_acceleration(p, i, p.position[i], deepest);
+      end_particle_pass(deepest);
+    }
+  }
+
+  void freeze(const Particles& p) override {
+    // The lists are brought up to date here, since no frozen evaluation touches them.
+    if (search_)
+      refresh_lists(p);
+    touching(p, wall_active_, pair_active_);
+    frozen_ = true;
+  }
+  bool changed(const Particles& p) const override {
+    touching(p, wall_now_, pair_now_);
+    return wall_now_ != wall_active_ || pair_now_ != pair_active_;
+  }
+
+  double normal_contact_energy(const Particles& p) const override {
+    double e = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (const Plane& w : planes_)
+        if (const double d = overlap(w, p.position[i], p.radius[i]); d > 0.0)
+          e += wall_model_.normal.stored_energy(d, wall_pair(p, i));
+    if (search_) {
+      HalfList list;
+      CellGrid grid;
+      build_half_list(p, 0.0, grid, list);
+      for (std::size_t i = 0; i < p.size(); ++i)
+        for (std::uint32_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+          const std::uint32_t j = list.neighbors[k];
+          const double d = p.radius[i] + p.radius[j] - (p.position[i] - p.position[j]).norm();
+          if (d > 0.0)
+            e += pair_model_.normal.stored_energy(d, particle_pair(p, i, j));
+        }
+    }
+    return e;
+  }
+  bool exerts_torque() const override { return Model::exerts_torque; }
+  bool has_history() const override { return Model::has_state; }
+
+  const Model& pair_model() const { return pair_model_; }
+  const Model& wall_model() const { return wall_model_; }
+  // The history of pair contacts (aligned with the search's half list) and of wall contacts
+  // (aligned with the wall candidates, or particle slot x wall without a search).
+  const ContactHistory<State>& pair_history() const { return pair_history_; }
+  const ContactHistory<State>& wall_history() const { return wall_history_; }
+
+private:
+  static bool rotating(const Particles& p) {
+    if constexpr (Model::exerts_torque)
+      return p.rotates();
+    else
+      return false;
+  }
+  static PairProperties wall_pair(const Particles& p, std::size_t i) {
+    return {p.mass[i], p.radius[i], p.material[i], 0};
+  }
+  static PairProperties particle_pair(const Particles& p, std::size_t i, std::size_t j) {
+    const double mi = p.mass[i], mj = p.mass[j], ri = p.radius[i], rj = p.radius[j];
+    return {mi * mj / (mi + mj), ri * rj / (ri + rj), p.material[i], p.material[j]};
+  }
+
+  // The overlap a frozen contact acts with: continued below zero where the law allows it.
+  static double acting_overlap(double delta) {
+    return Model::continues_below_zero ? delta : std::max(delta, 0.0);
+  }
+
+  // The contact of particle i with wall w at overlap delta: geometry, model, sums into p.
+  // The contact point is taken in the middle of the overlap, r - delta/2 from the centre.
+  void apply_wall(Particles& p, std::size_t i, std::size_t w, double delta, std::size_t entry) {
+    const Plane& pl = planes_[w];
+    ContactGeometry g;
+    g.normal = pl.normal;
+    g.overlap = delta;
+    g.lever_i = p.radius[i] - 0.5 * delta;
+    g.relative_velocity = p.velocity[i];
+    if (rotating(p))
+      g.relative_velocity += p.angular_velocity[i].cross(-g.lever_i * g.normal);
+    g.pair = wall_pair(p, i);
+    State scratch{};
+    State& state = history_of(wall_history_, entry, scratch);
+    const ContactResult c = wall_model_.template evaluate<false>(g, state, dt_);
+    p.force[i] += c.force;
+    if (rotating(p))
+      p.torque[i] += c.torque_i;
+    ++p.contacts[i];
+  }
+
+  // The state a contact at entry k acts with: its history, or (frozen, or a model without
+  // history) a scratch that nothing keeps.
+  State& history_of(ContactHistory<State>& h, std::size_t k, State& scratch) {
+    if constexpr (Model::has_state)
+      if (!frozen_)
+        return h.begin(k);
+    (void)h, (void)k;
+    return scratch;
+  }
+  void end_history(ContactHistory<State>& h, std::size_t k) {
+    if constexpr (Model::has_state)
+      if (!frozen_)
+        h.end(k);
+    (void)h, (void)k;
+  }
+
+  Vec3 wall_pass(Particles& p, std::size_t i, double& deepest) override {
+    const Vec3 x = p.position[i];
+    const double r = p.radius[i];
+    p.force[i].setZero();
+    p.contacts[i] = 0;
+    if (rotating(p))
+      p.torque[i].setZero();
+    double gap = std::numeric_limits<double>::infinity();
+    for (std::size_t w = 0; w < planes_.size(); ++w) {
+      const double delta = overlap(planes_[w], x, r);
+      gap = std::min(gap, -delta);
+      if (delta > 0.0) {
+        apply_wall(p, i, w, delta, i * planes_.size() + w);
+        deepest = std::max(deepest, delta / r);
+      } else {
+        end_history(wall_history_, i * planes_.size() + w);
+      }
+    }
+    set_clearance(i, x, r, gap);
+    if (rotating(p))
+      p.angular_acceleration[i] = p.torque[i] * p.inv_inertia[i];
+    return p.force[i] * p.inv_mass[i] + gravity_;
+  }
+  // Without a search, wall contact k is particle slot k / walls x wall k % walls.
+  void prepare_wall_entries(const Particles& p) override {
+    if constexpr (Model::has_state)
+      if (wall_history_.size() != p.size() * planes_.size())
+        wall_history_.rebind(p.size() * planes_.size(), [&](std::size_t k) {
+          return wall_contact_key(p.id[k / planes_.size()], k % planes_.size());
+        });
+  }
+
+  // Brings the pair list up to date; after a rebuild, the wall candidates and both histories.
+  void refresh_lists(const Particles& p) {
+    if (!search_->update(p, threads_))
+      return;
+    rebuild_wall_candidates(p, search_->skin());
+    if constexpr (Model::has_state) {
+      const HalfList& list = search_->pairs();
+      std::vector<std::uint32_t> row_of(list.neighbors.size());
+      for (std::size_t i = 0; i + 1 < list.offsets.size(); ++i)
+        for (std::uint32_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k)
+          row_of[k] = static_cast<std::uint32_t>(i);
+      pair_history_.rebind(list.neighbors.size(), [&](std::size_t k) {
+        return pair_contact_key(p.id[row_of[k]], p.id[list.neighbors[k]]);
+      });
+      wall_history_.rebind(wall_candidates_.size(), [&](std::size_t k) {
+        return wall_contact_key(p.id[wall_candidates_[k].particle], wall_candidates_[k].wall);
+      });
+    }
+  }
+
+  struct WallCandidate {
+    std::uint32_t particle, wall;
+  };
+
+  // Which wall contacts (by entry) and pair-list entries touch at this state.
+  void touching(const Particles& p, std::vector<std::uint8_t>& walls,
+                std::vector<std::uint8_t>& pairs) const {
+    walls.clear();
+    pairs.clear();
+    if (search_) {
+      for (const WallCandidate& c : wall_candidates_)
+        walls.push_back(overlap(planes_[c.wall], p.position[c.particle], p.radius[c.particle]) >
+                        0.0);
+      const HalfList& list = search_->pairs();
+      for (std::size_t i = 0; i + 1 < list.offsets.size(); ++i)
+        for (std::uint32_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+          const std::uint32_t j = list.neighbors[k];
+          const double reach = p.radius[i] + p.radius[j];
+          pairs.push_back((p.position[i] - p.position[j]).squaredNorm() < reach * reach);
+        }
+    } else {
+      for (std::size_t i = 0; i < p.size(); ++i)
+        for (const Plane& w : planes_)
+          walls.push_back(overlap(w, p.position[i], p.radius[i]) > 0.0);
+    }
+  }
+
+  void wall_contact(Particles& p, std::size_t i, std::size_t w, std::size_t entry) {
+    double delta = overlap(planes_[w], p.position[i], p.radius[i]);
+    if (frozen_) {
+      if (!wall_active_[entry])
+        return;
+      delta = acting_overlap(delta);
+    } else if (delta <= 0.0) {
+      end_history(wall_history_, entry);
+      return;
+    }
+    apply_wall(p, i, w, delta, entry);
+    deepest_wall_overlap_ratio_ = std::max(deepest_wall_overlap_ratio_, delta / p.radius[i]);
+  }
+
+  // Walls a particle may touch before the next rebuild: within radius + skin.
+  void rebuild_wall_candidates(const Particles& p, double skin) {
+    wall_candidates_.clear();
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (std::size_t k = 0; k < walls_.size(); ++k)
+        if (overlap(planes_[k], p.position[i], p.radius[i]) > -skin)
+          wall_candidates_.push_back(
+              {static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(k)});
+  }
+
+  // Row i of the half list: forces between i and its partners j > i. Forces on j below
+  // `direct_end` go straight into p; the others are queued in `ghosts` for later.
+  struct Ghost {
+    std::uint32_t j;
+    Vec3 f, t;
+  };
+  void pair_row(Particles& p, std::size_t i, const HalfList& list, std::size_t direct_end,
+                std::vector<Ghost>* ghosts) {
+    const Vec3 xi = p.position[i], vi = p.velocity[i];
+    const double ri = p.radius[i];
+    const bool rot = rotating(p);
+    for (std::uint32_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+      const std::uint32_t j = list.neighbors[k];
+      const Vec3 d = xi - p.position[j];
+      const double reach = ri + p.radius[j];
+      const double dist2 = d.squaredNorm();
+      if (frozen_ ? !pair_active_[k] : dist2 >= reach * reach) {
+        end_history(pair_history_, k);
+        continue;
+      }
+      const double dist = std::sqrt(dist2);
+      ContactGeometry g;
+      g.normal = d / dist;
+      g.overlap = frozen_ ? acting_overlap(reach - dist) : reach - dist;
+      g.relative_velocity = vi - p.velocity[j];
+      g.lever_i = ri - 0.5 * g.overlap;
+      g.lever_j = p.radius[j] - 0.5 * g.overlap;
+      if (rot)
+        g.relative_velocity += p.angular_velocity[i].cross(-g.lever_i * g.normal) -
+                               p.angular_velocity[j].cross(g.lever_j * g.normal);
+      g.pair = particle_pair(p, i, j);
+      State scratch{};
+      State& state = history_of(pair_history_, k, scratch);
+      const ContactResult c = pair_model_.template evaluate<false>(g, state, dt_);
+      p.force[i] += c.force;
+      ++p.contacts[i];
+      if (rot)
+        p.torque[i] += c.torque_i;
+      if (j < direct_end) {
+        p.force[j] -= c.force;
+        ++p.contacts[j];
+        if (rot)
+          p.torque[j] += c.torque_j;
+      } else {
+        ghosts->push_back({j, -c.force, c.torque_j});
+      }
+    }
+  }
+
+  void pair_contacts(Particles& p) {
+    const HalfList& list = search_->pairs();
+    const std::size_t n = p.size();
+#ifdef _OPENMP
+    // Threads take contiguous blocks of rows. Since j > i, a thread's forces on particles past
+    // its block are the only ones another thread could also touch: those are queued and added
+    // after the loop, in thread order. So a run is repeatable, and equals one thread's up to
+    // the order of a few sums. A row's history entries belong to its thread alone.
+    if (runs_parallel(n, threads_)) {
+      ghosts_.resize(static_cast<std::size_t>(threads_));
+#pragma omp parallel num_threads(threads_)
+      {
+        const auto t = static_cast<std::size_t>(omp_get_thread_num());
+        const auto nt = static_cast<std::size_t>(omp_get_num_threads());
+        const std::size_t begin = n * t / nt, end = n * (t + 1) / nt;
+        std::vector<Ghost>& g = ghosts_[t];
+        g.clear();
+        for (std::size_t i = begin; i < end; ++i)
+          pair_row(p, i, list, end, &g);
+      }
+      const bool rot = rotating(p);
+      for (const std::vector<Ghost>& g : ghosts_)
+        for (const Ghost& h : g) {
+          p.force[h.j] += h.f;
+          ++p.contacts[h.j];
+          if (rot)
+            p.torque[h.j] += h.t;
+        }
+      return;
+    }
+#endif
+    for (std::size_t i = 0; i < n; ++i)
+      pair_row(p, i, list, n, nullptr);
+  }
+
+  Model pair_model_;
+  Model wall_model_;
+  double dt_;
+  std::vector<WallCandidate> wall_candidates_;
+  std::vector<std::vector<Ghost>> ghosts_;
+  ContactHistory<State> pair_history_, wall_history_;
+  std::vector<std::uint8_t> wall_active_, pair_active_;   // the frozen set
+  mutable std::vector<std::uint8_t> wall_now_, pair_now_; // scratch for changed()
+};
+
+} // namespace vdem

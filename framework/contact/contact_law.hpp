@@ -1,0 +1,159 @@
+#pragma once
+// The contact-law interface. A contact model is composed of a normal, a tangential and a rolling
+// part (as LAMMPS's pair granular composes sub-models), each a small value type checked by a
+// concept. The contact loops (contact/contact_forces.hpp) are written once for any model: they
+// build the contact's geometry, pass it with the contact's persistent state, and get back the
+// force and torques on both bodies and the energy stored and dissipated.
+//
+// Conventions. Body i is a particle; its partner j is a particle or a wall. The unit normal
+// points from j to i, so a repulsive normal force on i is +F n. The relative velocity is i's
+// minus j's at the contact point. A wall is a rigid partner of infinite mass and radius: m* = m_i,
+// R* = r_i.
+#include "base/particles.hpp"
+
+#include <algorithm>
+#include <concepts>
+#include <type_traits>
+
+namespace vdem {
+
+// What a law may read of the two bodies in contact.
+struct PairProperties {
+  double m_eff = 0.0; // m_i m_j / (m_i + m_j), kg; m_i against a wall
+  double r_eff = 0.0; // r_i r_j / (r_i + r_j), m; r_i against a wall
+  int material_i = 0; // index into the scene's materials
+  int material_j = 0; // the partner's material; 0 for a wall (walls have their own law)
+};
+
+// The contact of body i with its partner j at one instant.
+struct ContactGeometry {
+  Vec3 normal = Vec3::UnitZ();           // unit, from j to i
+  double overlap = 0.0;                  // m, > 0 while touching
+  Vec3 relative_velocity = Vec3::Zero(); // v_i - v_j at the contact point, m/s
+  double lever_i = 0.0;                  // distance from i's centre to the contact point, m
+  double lever_j = 0.0;                  // the same for j (0 for a wall)
+  PairProperties pair;
+  double normal_rate() const { return -normal.dot(relative_velocity); } // d(overlap)/dt
+};
+
+// What a contact does over its bodies at one instant.
+struct ContactResult {
+  Vec3 force = Vec3::Zero();    // on i, N; j gets -force
+  Vec3 torque_i = Vec3::Zero(); // N m about i's centre
+  Vec3 torque_j = Vec3::Zero(); // N m about j's centre (unused for a wall)
+  double stored_energy = 0.0;   // J, held by the contact's springs
+  double dissipation = 0.0;     // W, power taken out by dashpots and sliding (>= 0 when physical)
+};
+
+// A linear(ised) contact as the step check sees it: x'' = -omega0^2 x - 2 zeta omega0 x'.
+struct LinearFrequency {
+  double omega0 = 0.0; // rad/s
+  double zeta = 0.0;   // damping ratio
+};
+
+// Normal laws. `impact_speed` is the largest normal approach speed the scene can produce for
+// this contact (m/s): a law whose stiffness grows with overlap (Hertz) needs it to state its
+// stiffest linearisation and its collision time; a linear law ignores it.
+template <class L>
+concept NormalContactLaw = requires(const L& law, double overlap, double rate,
+                                    const PairProperties& pp, double impact_speed) {
+  // Normal force magnitude, positive = repulsive, for overlap > 0.
+  { law.normal_force(overlap, rate, pp) } -> std::convertible_to<double>;
+  // Energy held by the spring at this overlap, J.
+  { law.stored_energy(overlap, pp) } -> std::convertible_to<double>;
+  // Dashpot power at this overlap and rate, W.
+  { law.dissipation(overlap, rate, pp) } -> std::convertible_to<double>;
+  // The stiffest linear oscillation the contact can show, for the pre-run step check.
+  { law.linear_frequency(pp, impact_speed) } -> std::same_as<LinearFrequency>;
+  // Duration of an undamped impact at impact_speed, s (what fraction_of_collision_time uses).
+  { law.collision_time(pp, impact_speed) } -> std::convertible_to<double>;
+  // Whether the force continues smoothly below zero overlap (event-locating integrators act
+  // with a frozen contact slightly past its end).
+  { L::continues_below_zero } -> std::convertible_to<bool>;
+};
+
+// Tangential and rolling laws. `State` is the per-contact history they keep (an empty struct
+// for a law without history); `has_state` says whether there is any, so that a model without
+// history keeps no table at all; `exerts_torque` says whether particles must rotate.
+template <class L>
+concept TangentialContactLaw = std::default_initializable<typename L::State> &&
+    requires(const L& law, const ContactGeometry& g, double normal_force, typename L::State& state,
+             double dt, ContactResult& out) {
+  { L::has_state } -> std::convertible_to<bool>;
+  { L::exerts_torque } -> std::convertible_to<bool>;
+  // Adds its force and torques (and energies) to out, updating state over the step dt.
+  law.add(g, normal_force, state, dt, out);
+  // The fastest tangential mode relative to the normal one, omega_t / omega_n (0: none).
+  { law.frequency_ratio() } -> std::convertible_to<double>;
+};
+
+template <class L>
+concept RollingContactLaw = TangentialContactLaw<L>;
+
+// No tangential or rolling resistance: frictionless contacts, no history, no torque.
+struct NoTangential {
+  struct State {};
+  static constexpr bool has_state = false;
+  static constexpr bool exerts_torque = false;
+  static constexpr const char* name = "none";
+  void add(const ContactGeometry&, double, State&, double, ContactResult&) const {}
+  double frequency_ratio() const { return 0.0; }
+};
+using NoRolling = NoTangential;
+
+// A contact model: one normal, one tangential and one rolling law. Its State is the history of
+// one contact; a frictionless model's is empty and carries no table.
+template <NormalContactLaw Normal, TangentialContactLaw Tangential = NoTangential,
+          RollingContactLaw Rolling = NoRolling>
+struct ContactModel {
+  Normal normal;
+  Tangential tangential{};
+  Rolling rolling{};
+
+  struct State {
+    [[no_unique_address]] typename Tangential::State tangential;
+    [[no_unique_address]] typename Rolling::State rolling;
+  };
+  static constexpr bool has_state = Tangential::has_state || Rolling::has_state;
+  static constexpr bool exerts_torque = Tangential::exerts_torque || Rolling::exerts_torque;
+  static constexpr bool continues_below_zero = Normal::continues_below_zero;
+
+  // The normal part alone, for the many callers that need only its magnitude.
+  double normal_force(double overlap, double rate, const PairProperties& pp) const {
+    return normal.normal_force(overlap, rate, pp);
+  }
+
+  // The contact's force, torques and (with kEnergies) energies; a law with history advances
+  // `state` over the step dt. The contact loops ask for no energies, so they cost nothing there.
+  template <bool kEnergies = true>
+  ContactResult evaluate(const ContactGeometry& g, State& state, double dt) const {
+    ContactResult out;
+    const double rate = g.normal_rate();
+    const double fn = normal.normal_force(g.overlap, rate, g.pair);
+    out.force = fn * g.normal;
+    if constexpr (kEnergies) {
+      out.stored_energy = normal.stored_energy(g.overlap, g.pair);
+      out.dissipation = normal.dissipation(g.overlap, rate, g.pair);
+    }
+    if constexpr (!std::is_same_v<Tangential, NoTangential>)
+      tangential.add(g, fn, state.tangential, dt, out);
+    if constexpr (!std::is_same_v<Rolling, NoRolling>)
+      rolling.add(g, fn, state.rolling, dt, out);
+    (void)state, (void)dt;
+    return out;
+  }
+
+  // The stiffest linear mode of this contact: the normal one, or a faster tangential one.
+  LinearFrequency linear_frequency(const PairProperties& pp, double impact_speed) const {
+    LinearFrequency f = normal.linear_frequency(pp, impact_speed);
+    const double ratio = std::max(tangential.frequency_ratio(), rolling.frequency_ratio());
+    if (ratio > 1.0)
+      f.omega0 *= ratio;
+    return f;
+  }
+  double collision_time(const PairProperties& pp, double impact_speed) const {
+    return normal.collision_time(pp, impact_speed);
+  }
+};
+
+} // namespace vdem

@@ -1,0 +1,76 @@
+#include "simulation/simulation.hpp"
+
+#include "scene/contact_models.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace vdem {
+
+// The contact loops for the models scenes can declare are compiled once, here.
+template class ContactForces<LsdModel>;
+template class ContactForces<HertzModel>;
+
+std::unique_ptr<ForceField> make_force_field(const Scene& scene, double dt) {
+  return with_contact_models(scene, [&](auto models) -> std::unique_ptr<ForceField> {
+    using Model = decltype(models.pair);
+    return std::make_unique<ContactForces<Model>>(
+        std::move(models.pair), std::move(models.wall), scene.walls, scene.gravity,
+        make_neighbor_search(resolve_neighbor_method(scene), resolve_skin(scene)),
+        resolve_threads(scene), dt);
+  });
+}
+
+// Twice the energy available to a healthy run: the initial kinetic energy, the energy stored
+// in contacts that start compressed, and the potential energy released by falling to the
+// lowest floor. Contacts only dissipate or store energy, so a physical run stays below the
+// available energy itself; an integrator's own energy drift (MFIX's Adams-Bashforth gains about
+// 7 % over 1000 elastic bounces at MFIX's step, STAB_ELASTIC) is what the verification cases
+// measure, not what this check is for. An instability grows geometrically, so doubling the
+// bound delays its detection by only log 2 / log(rho) steps, while no physical run can reach
+// it. Without a floor under gravity the bound is not finite and the check is off.
+double kinetic_energy_bound(const Scene& scene, const Particles& p, const ForceField& forces) {
+  const double inf = std::numeric_limits<double>::infinity();
+  double energy = forces.normal_contact_energy(p);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    energy += 0.5 * p.mass[i] * p.velocity[i].squaredNorm();
+  const double g = scene.gravity.norm();
+  if (g > 0.0) {
+    const PlaneWall* floor = floor_wall(scene);
+    if (!floor)
+      return inf;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      energy += p.mass[i] * g * std::max(0.0, floor->signed_distance(p.position[i]));
+  }
+  return energy > 0.0 ? 2.0 * energy : inf;
+}
+
+Simulation compose(const Scene& scene) {
+  if (scene.stability_check == Scene::StabilityPolicy::Refuse)
+    if (const auto problems = stability_problems(scene); !problems.empty())
+      throw InputError(scene.source, "time_step",
+                       problems.front() + " (stability_check: warn or off runs it anyway)");
+  Particles particles = make_particles(scene);
+  const double dt = resolve_time_step(scene);
+  std::unique_ptr<ForceField> forces = make_force_field(scene, dt);
+  if (forces->has_history() && scene.integrator == IntegratorKind::EventRk4)
+    throw InputError(scene.source, "integrator",
+                     "event_rk4 cannot yet carry contact history across its substeps; choose "
+                     "another integrator for a contact model with history");
+  if (forces->exerts_torque())
+    particles.enable_rotation();
+  EngineLimits limits;
+  limits.max_kinetic_energy = kinetic_energy_bound(scene, particles, *forces);
+  if (const StepAssessment a = assess_time_step(scene); a.applies)
+    limits.advice = a.describe(scene);
+  return with_integrator(scene.integrator, [&](auto integrator) -> Simulation {
+    using I = decltype(integrator);
+    return Simulation(std::in_place_type<Engine<I>>, std::move(particles), std::move(forces), dt,
+                      limits);
+  });
+}
+
+} // namespace vdem

@@ -3,12 +3,15 @@ include(GoogleTest)
 
 add_executable(vdem_unit_tests
   test_analytic.cpp
+  test_contact_history.cpp
+  test_contact_laws.cpp
   test_damping.cpp
   test_engine.cpp
   test_integrators.cpp
   test_neighbor.cpp
   test_registry.cpp
   test_scene_yaml.cpp
+  test_stability.cpp
   test_vtk_output.cpp
   test_walls.cpp)
 target_link_libraries(vdem_unit_tests PRIVATE vdem::verification ParaViewVTK::IO GTest::gtest_main)

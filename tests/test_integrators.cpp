@@ -111,3 +111,52 @@ TEST(VelocityVerlet, KeepsOscillatorEnergyBounded) {
   }
   EXPECT_LT(std::abs(max_energy - 0.5), 0.5 * 0.01);
 }
+
+namespace {
+// Rotation is integrated as translation's velocity is: with omega' = f(omega) and v' = f(v) for
+// the same f (here a linear drag plus a constant, what a rolling torque and a body force give),
+// every scheme must give omega the numbers it gives v, bit for bit.
+template <class Integrator> void rotation_follows_velocity() {
+  Particles p;
+  p.add(Vec3::Zero(), Vec3(0.7, -0.2, 0.1), 0.01, 1000.0, 0, 0);
+  p.add(Vec3(1, 0, 0), Vec3(-0.4, 0.3, 0.0), 0.02, 1000.0, 0, 1);
+  p.enable_rotation();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    p.angular_velocity[i] = p.velocity[i];
+  const Vec3 c(0.3, -1.0, 2.0);
+  const auto f = [&](const Vec3& u) -> Vec3 { return -3.0 * u + c; };
+  const auto evaluate = Smooth{[&] {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      p.acceleration[i] = f(p.velocity[i]);
+      p.angular_acceleration[i] = f(p.angular_velocity[i]);
+    }
+  }};
+  evaluate();
+  Integrator integ;
+  for (int s = 0; s < 200; ++s)
+    integ.step(p, 1e-2, 1, evaluate);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    EXPECT_EQ(p.angular_velocity[i], p.velocity[i]) << Integrator::name << " particle " << i;
+    EXPECT_EQ(p.angular_acceleration[i], p.acceleration[i]) << Integrator::name;
+  }
+  // And both approach the fixed point c / 3 (the test is not of a state that never moved).
+  EXPECT_LT((p.angular_velocity[0] - c / 3.0).norm(), 1e-2) << Integrator::name;
+}
+} // namespace
+
+TEST(Integrators, RotationIsIntegratedAsTheVelocityIs) {
+  rotation_follows_velocity<SymplecticEuler>();
+  rotation_follows_velocity<VelocityVerlet>();
+  rotation_follows_velocity<AdamsBashforthMfix>();
+  rotation_follows_velocity<EventRk4>();
+}
+
+TEST(Integrators, NamesRoundTrip) {
+  for (const std::string& n : integrator_names()) {
+    const auto k = integrator_from_string(n);
+    ASSERT_TRUE(k) << n;
+    EXPECT_EQ(to_string(*k), n);
+    with_integrator(*k, [&](auto integ) { EXPECT_EQ(decltype(integ)::name, n); });
+  }
+  EXPECT_FALSE(integrator_from_string("leapfrog"));
+}

@@ -3,6 +3,7 @@
 // particle slot. Ids are stable labels carried with the particle: slots may be reordered, and
 // whatever must follow a particle (contact history, output rows) is keyed by its id.
 #include <Eigen/Core>
+#include <Eigen/Geometry> // cross products, for rotation
 
 #include <cstddef>
 #include <numbers>

@@ -94,3 +94,9 @@ set_tests_properties(paraview.pvbatch_round_trip PROPERTIES LABELS paraview SKIP
 add_test(NAME stability.map_matches_limit_curve
   COMMAND vdem stability-map --csv ${CMAKE_CURRENT_BINARY_DIR}/stability_map.csv)
 set_tests_properties(stability.map_matches_limit_curve PROPERTIES LABELS stability)
+
+# The framework's layers read one way: no include goes sideways or up (tools/layers).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME layers.includes_go_down_only
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/layers/check_layers.py)
+set_tests_properties(layers.includes_go_down_only PROPERTIES LABELS unit)

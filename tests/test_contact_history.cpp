@@ -146,9 +146,8 @@ TEST(ContactHistory, RebuildingEveryStepGivesTheTrajectoryOfNeverRebuilding) {
   }
   // The springs matter: without them the run ends elsewhere, so the comparison above would see
   // a lost or misattached history.
-  const RunResult<ContactModel<LinearSpringDashpot>> frictionless =
-      run(ContactModel<LinearSpringDashpot>{kSpring.normal}, NeighborMethod::VerletList, 1.0,
-          steps);
+  const RunResult<ContactModel<LinearSpringDashpot>> frictionless = run(
+      ContactModel<LinearSpringDashpot>{kSpring.normal}, NeighborMethod::VerletList, 1.0, steps);
   double differs = 0.0;
   for (std::size_t i = 0; i < every.end.size(); ++i)
     differs = std::max(differs, (every.end.position[i] - frictionless.end.position[i]).norm());

@@ -22,7 +22,9 @@ struct Impact {
 template <class Law> Impact integrate_impact(const Law& law, const PairProperties& pp, double v) {
   double d = 0.0, u = v, t = 0.0;
   const double h = law.collision_time(pp, v) / 2e5;
-  const auto acc = [&](double x) { return x > 0.0 ? -law.normal_force(x, 0.0, pp) / pp.m_eff : 0.0; };
+  const auto acc = [&](double x) {
+    return x > 0.0 ? -law.normal_force(x, 0.0, pp) / pp.m_eff : 0.0;
+  };
   Impact out;
   while (true) {
     const double k1x = u, k1v = acc(d);
@@ -42,7 +44,8 @@ template <class Law> Impact integrate_impact(const Law& law, const PairPropertie
 }
 
 // The elastic force's integral from 0 to delta (Simpson, 2000 panels): what stored_energy states.
-template <class Law> double integrated_energy(const Law& law, double delta, const PairProperties& pp) {
+template <class Law>
+double integrated_energy(const Law& law, double delta, const PairProperties& pp) {
   const int n = 2000;
   const double h = delta / n;
   double s = 0.0;
@@ -97,9 +100,10 @@ TEST(LinearSpringDashpotLaw, StatesItsFrequencyAndCollisionTime) {
 
 TEST(HertzLaw, ForceMatchesHandDerivedValues) {
   // E* = 1 GPa, R* = 5 mm, m* = 2 g, e = 0.7, delta = 20 um, rate 0.3 m/s:
-  //   beta = ln 0.7 / sqrt(ln^2 0.7 + pi^2), damping factor 2 sqrt(5/6)|beta| = 0.20595911040694595,
-  //   S_n = 2 E* sqrt(R* delta), F = (2/3) S_n delta + factor sqrt(S_n m*) rate = 10.63025749919531 N,
-  //   of which the elastic part (4/3) E* sqrt(R*) delta^1.5 = 8.432740427115679 N.
+  //   beta = ln 0.7 / sqrt(ln^2 0.7 + pi^2), damping factor 2 sqrt(5/6)|beta| =
+  //   0.20595911040694595, S_n = 2 E* sqrt(R* delta), F = (2/3) S_n delta + factor sqrt(S_n m*)
+  //   rate = 10.63025749919531 N, of which the elastic part (4/3) E* sqrt(R*) delta^1.5
+  //   = 8.432740427115679 N.
   const Hertz law{{1e9}, 1, Hertz::damping_factor_from_restitution(0.7), EndOfContact::Pull};
   const PairProperties pp{0.002, 0.005, 0, 0};
   EXPECT_NEAR(law.damping_factor, 0.20595911040694595, 1e-15);

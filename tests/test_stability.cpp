@@ -1,8 +1,8 @@
 // The integrators' stability limits against their closed forms, and the pre-run step check of a
 // scene for each law (every law states its frequency: none is skipped).
-#include "scene/stability.hpp"
 #include "io/scene_yaml.hpp"
 #include "scene/properties.hpp"
+#include "scene/stability.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,14 +1,16 @@
-add_executable(vdem vdem.cpp)
+add_executable(vdem vdem.cpp data_root.cpp)
 target_link_libraries(vdem PRIVATE vdem::verification CLI11::CLI11)
 target_include_directories(vdem PRIVATE ${PROJECT_SOURCE_DIR}/verification/cases)
-target_compile_definitions(vdem PRIVATE VDEM_DATA_ROOT="${VDEM_DATA_ROOT}")
+install(TARGETS vdem RUNTIME DESTINATION bin)
 
 # The verification tests come from the registry itself: after each build, vdem writes one CTest
 # test per case, variant and parameter point (labelled verification) into this file.
 set(VDEM_VERIFICATION_TESTS "${PROJECT_BINARY_DIR}/verification_tests.cmake")
+# vdem finds build/share/vdem by its own rule (a VDEM_DATA_ROOT in the environment is ignored
+# here); the tests it writes name that folder.
 add_custom_command(TARGET vdem POST_BUILD
-  COMMAND vdem --data-root "${VDEM_DATA_ROOT}" ctest-script "${VDEM_VERIFICATION_TESTS}"
-          --exe "$<TARGET_FILE:vdem>"
+  COMMAND ${CMAKE_COMMAND} -E env --unset=VDEM_DATA_ROOT
+          $<TARGET_FILE:vdem> ctest-script "${VDEM_VERIFICATION_TESTS}" --exe "$<TARGET_FILE:vdem>"
   COMMENT "Listing verification tests")
 file(WRITE "${PROJECT_BINARY_DIR}/verification_tests_include.cmake"
   "if(EXISTS \"${VDEM_VERIFICATION_TESTS}\")\n"

@@ -1,5 +1,6 @@
 // The vdem command line: list and run verification cases, run scene files.
 #include "core/simulation.hpp"
+#include "data_root.hpp"
 #include "harness/registry.hpp"
 #include "harness/runner.hpp"
 #include "harness/study.hpp"
@@ -19,10 +20,6 @@
 #include <fstream>
 #include <optional>
 
-#ifndef VDEM_DATA_ROOT
-#define VDEM_DATA_ROOT "."
-#endif
-
 namespace {
 
 // Exit codes: 0 success / verdict PASS, 1 verdict FAIL, 2 bad input, 3 unstable run.
@@ -31,12 +28,13 @@ constexpr int kFail = 1, kBadInput = 2, kUnstable = 3;
 using namespace vdem;
 using namespace vdem::verification;
 
-int list_cases(const Registry& reg) {
+int list_cases(const Registry& reg, const std::string& data_root) {
   for (const auto& c : reg.cases()) {
     fmt::print("{}\n  {}\n  source: {}\n", c->name(), c->requirement(), c->source());
     for (const std::string& v : c->variants())
       fmt::print("  variant {}: {} points\n", v, c->points(v).size());
   }
+  fmt::print("data root: {}\n", data_root);
   return 0;
 }
 
@@ -251,9 +249,10 @@ int run_scene(const std::string& file, const std::optional<std::string>& output_
 int main(int argc, char** argv) {
   CLI::App app{"vdem: a verified discrete element method framework"};
   app.require_subcommand(1);
-  std::string data_root = VDEM_DATA_ROOT;
-  app.add_option("--data-root", data_root, "folder holding data/ and verification/")
-      ->capture_default_str();
+  std::string data_root_option;
+  app.add_option("--data-root", data_root_option,
+                 "folder holding data/ and verification/cases/ (default: $VDEM_DATA_ROOT, "
+                 "else the program's folder/../share/vdem)");
 
   auto* list = app.add_subcommand("list", "list the verification cases");
 
@@ -319,6 +318,11 @@ int main(int argc, char** argv) {
     if (*run)
       return run_scene(scene_file,
                        output_dir.empty() ? std::nullopt : std::optional<std::string>(output_dir));
+    if (*bench)
+      return bench_scene(bench_file, settle, bench_steps, searches, thread_counts, all_pairs_steps,
+                         json);
+    // Only the commands below read the program's own data (cases, their scenes and tables).
+    const std::string data_root = find_data_root(data_root_option);
     if (*map) {
       std::filesystem::create_directories(std::filesystem::path(map_csv).parent_path());
       const int disagree = write_stability_map(data_root, map_csv);
@@ -327,12 +331,9 @@ int main(int argc, char** argv) {
                  map_csv, disagree);
       return disagree == 0 ? 0 : kFail;
     }
-    if (*bench)
-      return bench_scene(bench_file, settle, bench_steps, searches, thread_counts, all_pairs_steps,
-                         json);
     const Registry reg = make_registry(data_root);
     if (*list)
-      return list_cases(reg);
+      return list_cases(reg, data_root);
     if (*ctest)
       return write_ctest_script(reg, ctest_file, exe, data_root);
     if (*study) {
@@ -382,6 +383,9 @@ int main(int argc, char** argv) {
         passed = passed && k.passed;
     }
     return passed ? 0 : kFail;
+  } catch (const DataRootError& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kBadInput;
   } catch (const InputError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return kBadInput;

@@ -74,6 +74,36 @@ add_test(NAME cli.run_good_scene
 set_tests_properties(cli.unreadable_scene cli.unstable_run_exits_3 cli.unknown_case
                      cli.run_good_scene PROPERTIES LABELS unit)
 
+# Where vdem finds its data (apps/data_root.hpp): in the build tree build/share/vdem, beside
+# build/apps/vdem; --data-root and $VDEM_DATA_ROOT override it, and a wrong one is named.
+add_test(NAME cli.data_root_in_build_tree
+  COMMAND ${CMAKE_COMMAND}
+          "-DCOMMAND=${CMAKE_COMMAND};-E;env;--unset=VDEM_DATA_ROOT;$<TARGET_FILE:vdem>;list"
+          -DEXPECT_CODE=0 "-DEXPECT_STDOUT=data root: ${PROJECT_BINARY_DIR}/share/vdem\n"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
+add_test(NAME cli.data_root_option_not_found
+  COMMAND ${CMAKE_COMMAND}
+          "-DCOMMAND=$<TARGET_FILE:vdem>;--data-root;${CMAKE_CURRENT_BINARY_DIR}/no_such_root;list"
+          -DEXPECT_CODE=2
+          "-DEXPECT_STDERR=no_such_root does not hold data/ and verification/cases/ \\(given by --data-root\\)"
+          -DONE_LINE=ON -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
+add_test(NAME cli.data_root_environment_not_found
+  COMMAND ${CMAKE_COMMAND}
+          "-DCOMMAND=${CMAKE_COMMAND};-E;env;VDEM_DATA_ROOT=${CMAKE_CURRENT_SOURCE_DIR}/data;$<TARGET_FILE:vdem>;verify;DEM02"
+          -DEXPECT_CODE=2
+          "-DEXPECT_STDERR=tests/data does not hold .* \\(given by the environment variable VDEM_DATA_ROOT\\)"
+          -DONE_LINE=ON -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
+set_tests_properties(cli.data_root_in_build_tree cli.data_root_option_not_found
+                     cli.data_root_environment_not_found PROPERTIES LABELS unit)
+
+# cmake --install gives a working PREFIX/bin/vdem: run from elsewhere, it finds PREFIX/share/vdem.
+add_test(NAME install.prefix_runs_from_anywhere
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+          -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install/prefix
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install/work
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
+set_tests_properties(install.prefix_runs_from_anywhere PROPERTIES LABELS unit TIMEOUT 300)
+
 add_test(NAME cli.interrupt_keeps_series_whole
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt_keeps_series_whole.sh $<TARGET_FILE:vdem>
           ${CMAKE_CURRENT_SOURCE_DIR}/data/long_run.yaml ${CMAKE_CURRENT_BINARY_DIR}/interrupt)

@@ -351,14 +351,11 @@ int main(int argc, char** argv) {
       write_study_csv(csv_path, *sc, r);
       const StudySpec spec = sc->study_spec();
       bool ok = true;
-      for (const auto& [name, order] : r.observed_order) {
-        const auto e = spec.expected_order.find(name);
-        const bool has = e != spec.expected_order.end();
-        const bool pass = has && std::abs(order - e->second) <= spec.order_tolerance;
-        ok = ok && pass;
-        fmt::print("{}: observed order {:.3f} (expected {} +- {}): {}\n", name, order,
-                   has ? fmt::format("{}", e->second) : "?", spec.order_tolerance,
-                   pass ? "PASS" : "FAIL");
+      for (const OrderVerdict& v : judge_orders(spec, r)) {
+        ok = ok && v.passed;
+        fmt::print("{}: observed order {:.3f} (expected {} +- {}): {}\n", v.integrator,
+                   v.observed, v.expected ? fmt::format("{}", *v.expected) : "?", v.tolerance,
+                   v.passed ? "PASS" : "FAIL");
       }
       fmt::print("why: {}\nCSV written to {}\n", spec.why, csv_path);
       return expect_integrator.empty() || ok ? 0 : kFail;

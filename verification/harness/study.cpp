@@ -76,4 +76,17 @@ void write_study_csv(const std::string& path, const Case& c, const StudyResult& 
   std::fclose(f);
 }
 
+std::vector<OrderVerdict> judge_orders(const StudySpec& spec, const StudyResult& r) {
+  std::vector<OrderVerdict> verdicts;
+  for (const auto& [name, order] : r.observed_order) {
+    OrderVerdict v{name, order, std::nullopt, spec.order_tolerance, false};
+    if (const auto e = spec.expected_order.find(name); e != spec.expected_order.end()) {
+      v.expected = e->second;
+      v.passed = std::abs(order - e->second) <= spec.order_tolerance;
+    }
+    verdicts.push_back(v);
+  }
+  return verdicts;
+}
+
 } // namespace vdem::verification

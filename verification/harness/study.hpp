@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,5 +22,17 @@ struct StudyResult {
 StudyResult run_study(const Case& c, const std::vector<std::string>& integrators, int repeats,
                       std::FILE* progress);
 void write_study_csv(const std::string& path, const Case& c, const StudyResult& r);
+
+// The study's verdict for one integrator: its observed order against the case's expected one.
+struct OrderVerdict {
+  std::string integrator;
+  double observed = 0;
+  std::optional<double> expected; // none: the case names no order for this integrator (FAIL)
+  double tolerance = 0;
+  bool passed = false; // |observed - expected| <= tolerance
+};
+
+// One verdict per integrator of the result, in its order.
+std::vector<OrderVerdict> judge_orders(const StudySpec& spec, const StudyResult& r);
 
 } // namespace vdem::verification

@@ -1,6 +1,5 @@
 add_executable(vdem vdem.cpp data_root.cpp)
 target_link_libraries(vdem PRIVATE vdem::verification CLI11::CLI11)
-target_include_directories(vdem PRIVATE ${PROJECT_SOURCE_DIR}/verification/cases)
 install(TARGETS vdem RUNTIME DESTINATION bin)
 
 # The verification tests come from the registry itself: after each build, vdem writes one CTest

@@ -3,10 +3,10 @@
 #include "data_root.hpp"
 #include "harness/registry.hpp"
 #include "harness/runner.hpp"
+#include "harness/stability_map.hpp"
 #include "harness/study.hpp"
 #include "io/scene_outputs.hpp"
 #include "io/scene_yaml.hpp"
-#include "stability/stability_map.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>

@@ -1,4 +1,4 @@
-#include "stability/stability_map.hpp"
+#include "harness/stability_map.hpp"
 
 #include "core/stability.hpp"
 #include "stability/bounce_runs.hpp"

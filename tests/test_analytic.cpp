@@ -99,7 +99,7 @@ TEST(ExactContact, ClampedContactRestitutesMoreThanRequested) {
 }
 
 TEST(ExactBounces, ReferenceValuesOfFirstBounce) {
-  // references.md section 2: % difference of the exact apex 1 from the hard-sphere h_1.
+  // doc/physics.md section 2: % difference of the exact apex 1 from the hard-sphere h_1.
   const struct {
     double k, e, pct;
   } ref[] = {{5e4, 0.9, 1.163}, {5e4, 0.5, 6.858}, {5e5, 0.9, 0.358},

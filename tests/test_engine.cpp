@@ -123,7 +123,7 @@ TEST(StabilityCheck, RefusesAStepAboveTheLimitAndNamesTheStepNeeded) {
 
 TEST(Instability, EnergyBlowUpStopsTheRun) {
   // MFIX's Adams-Bashforth on an undamped contact at omega0 dt = 0.4 pi grows by ~30 % per step
-  // (references.md section 4). Released just above the floor, the energy passes the bound long
+  // (doc/physics.md section 4). Released just above the floor, the energy passes the bound long
   // before the overlap reaches the radius.
   Scene s = parse_scene(kBounce, "bounce");
   s.particles[0].position.z() = 0.1001;

@@ -65,7 +65,7 @@ TEST(SceneYaml, MfixRuleUsesTheParticleParticleCollisionTime) {
   const double m = 2600.0 * 4.0 / 3.0 * M_PI * 1e-3;
   EXPECT_NEAR(resolve_time_step(s),
               collision_time(5e5, damping_from_restitution(0.9, m / 2, 5e5), m / 2) / 50.0, 1e-15);
-  // references.md section 1: for e_n = 1, dt = 2.07e-4 s at k_n = 5e5.
+  // MFIX DEM02's TCOLL/50 (doc/physics.md section 3): for e_n = 1, dt = 2.07e-4 s at k_n = 5e5.
   s.contact.e_n = s.contact.e_n_wall = 1.0;
   EXPECT_NEAR(resolve_time_step(s), 2.07e-4, 0.005e-4);
 }

@@ -265,7 +265,7 @@ the same numbers.
 Observed orders (asserted by the `DEM02.order.*` tests):
 {", ".join(f"{k} {v:.2f}" for k, v in orders.items())}. Every classic scheme is first order
 across a contact, because the dashpot force switches on with a jump that none of them locates
-inside its step (references.md section 3). `event_rk4` locates each contact's start and end
+inside its step (doc/physics.md section 3; Tuley et al. 2010 report the same). `event_rk4` locates each contact's start and end
 inside the step (bisection on the substep, to 1e-13 of the step), integrates the frozen,
 smooth contact with RK4 and free flight exactly, and keeps fourth order until round-off.
 At equal wall time its error is {vv_ratio:.3g} times smaller than velocity Verlet's (the finest

@@ -1,0 +1,317 @@
+#!/usr/bin/env python3
+"""Recomputes the numbers quoted in doc/physics.md from first principles (standard library only).
+
+Each block names the section of doc/physics.md it checks and prints what it computed beside the
+value the document quotes. Run: python3 tools/physics/check_formulas.py
+"""
+import cmath
+import math
+
+PI = math.pi
+failures = []
+
+
+def check(label, got, want, rel=None, abs_=None):
+    ok = (abs(got - want) <= abs_) if abs_ is not None else (abs(got - want) <= rel * abs(want))
+    print(f"  {'ok ' if ok else 'BAD'} {label}: {got:.6g} (doc: {want:.6g})")
+    if not ok:
+        failures.append(label)
+
+
+def zeta_of(e):
+    return -math.log(e) / math.sqrt(PI**2 + math.log(e) ** 2) if e < 1 else 0.0
+
+
+def rk4(f, y, t, dt):
+    k1 = f(t, y)
+    k2 = f(t + dt / 2, [a + dt / 2 * b for a, b in zip(y, k1)])
+    k3 = f(t + dt / 2, [a + dt / 2 * b for a, b in zip(y, k2)])
+    k4 = f(t + dt, [a + dt * b for a, b in zip(y, k3)])
+    return [a + dt / 6 * (b + 2 * c + 2 * d + e) for a, b, c, d, e in zip(y, k1, k2, k3, k4)]
+
+
+def contact(force, v0, m, dt, clamp=False):
+    """Integrates one normal contact from delta = 0, delta' = v0 until it ends; returns
+    (exit speed, contact time). force(delta, rate) is the repulsive force; with clamp, the force
+    is kept >= 0 and the contact ends when it would pull."""
+    y, t = [0.0, v0], 0.0
+
+    def f(_t, s):
+        fn = force(s[0], s[1])
+        if clamp:
+            fn = max(fn, 0.0)
+        return [s[1], -fn / m]
+
+    while True:
+        y1 = rk4(f, y, t, dt)
+        ended = y1[0] <= 0.0 or (clamp and t > 0 and force(y1[0], y1[1]) <= 0.0)
+        if ended and t > 0:
+            # halve the last step until the end is located to round-off
+            lo, hi, ylo = 0.0, dt, y
+            for _ in range(60):
+                mid = (lo + hi) / 2
+                ym = rk4(f, ylo, t, mid)
+                e = ym[0] <= 0.0 or (clamp and force(ym[0], ym[1]) <= 0.0)
+                hi, lo = (mid, lo) if e else (hi, mid)
+            ye = rk4(f, y, t, hi)
+            return -ye[1], t + hi
+        y, t = y1, t + dt
+
+
+print("Section 1: linear spring-dashpot")
+m_star, k = 1.0, 1.0
+for e in (0.9, 0.5, 0.1):
+    z = zeta_of(e)
+    w0 = math.sqrt(k / m_star)
+    beta = z * w0
+    wd = w0 * math.sqrt(1 - z * z)
+    tc = PI / wd
+    check(f"e = {e}: exp(-beta t_c)", math.exp(-beta * tc), e, rel=1e-12)
+    check(f"e = {e}: t_c = sqrt(m*/k) sqrt(pi^2 + ln^2 e)", tc,
+          math.sqrt(m_star / k) * math.sqrt(PI**2 + math.log(e) ** 2), rel=1e-12)
+    eta = 2 * z * math.sqrt(m_star * k)
+    vout, tsim = contact(lambda d, r: k * d + eta * r, 1.0, m_star, 1e-3)
+    check(f"e = {e}: integrated restitution (force may pull)", vout, e, rel=1e-8)
+    check(f"e = {e}: integrated contact time", tsim, tc, rel=1e-8)
+print("  restitution when the force is clamped at zero (Schwager and Poschel 2007):")
+for e, want in ((0.1, 0.253), (0.3, 0.397), (0.5, 0.550), (0.7, 0.718), (0.9, 0.902)):
+    eta = 2 * zeta_of(e) * math.sqrt(m_star * k)
+    vout, _ = contact(lambda d, r: k * d + eta * r, 1.0, m_star, 1e-3, clamp=True)
+    check(f"requested {e}, clamped", vout, want, abs_=6e-4)
+
+print("Section 2: the exact bounce on a floor with gravity")
+g, r, h0, rho = 9.81, 0.1, 0.5, 2600.0
+m = rho * PI * (2 * r) ** 3 / 6
+
+
+def exact_bounce(kn, e, v_in, clamp=False):
+    """Closed form of section 2: returns (rebound speed, overlap at exit)."""
+    z = zeta_of(e)
+    w0 = math.sqrt(kn / m)
+    beta = z * w0
+    wd = w0 * math.sqrt(1 - z * z)
+    eta = 2 * beta * m
+    A = -g / w0**2
+    B = (v_in + beta * A) / wd
+
+    def d(t):
+        return g / w0**2 + math.exp(-beta * t) * (A * math.cos(wd * t) + B * math.sin(wd * t))
+
+    def dd(t):
+        ex = math.exp(-beta * t)
+        return ex * (-beta * (A * math.cos(wd * t) + B * math.sin(wd * t))
+                     + wd * (-A * math.sin(wd * t) + B * math.cos(wd * t)))
+
+    end = (lambda t: kn * d(t) + eta * dd(t)) if clamp else d
+    # the overlap peaks before half a damped period; the end lies between there and a period
+    lo, hi = 0.5 * PI / wd, 1.5 * PI / wd
+    for _ in range(200):
+        mid = (lo + hi) / 2
+        lo, hi = (mid, hi) if end(mid) > 0 else (lo, mid)
+    return -dd(hi), d(hi)
+
+
+def apex1(kn, e):
+    v_in = math.sqrt(2 * g * (h0 - r))
+    vout, dend = exact_bounce(kn, e, v_in)
+    return (r - dend) + vout**2 / (2 * g)
+
+
+for kn, e, want in ((5e4, 0.9, 1.163), (5e4, 0.5, 6.858), (5e5, 0.9, 0.358), (5e5, 0.5, 2.130),
+                    (5e6, 0.9, 0.112), (5e6, 0.5, 0.670)):
+    h1 = (h0 - r) * e**2 + r
+    check(f"k_n = {kn:g}, e = {e}: apex 1 below h_1, %", 100 * (h1 - apex1(kn, e)) / h1, want,
+          abs_=6e-4)
+check("e = 1: apex 1 equals h0", apex1(5e4, 1.0), h0, rel=1e-12)
+# cross-check of the closed form against a direct integration of the contact
+kn, e = 5e4, 0.5
+eta = 2 * zeta_of(e) * math.sqrt(m * kn)
+v_in = math.sqrt(2 * g * (h0 - r))
+vout_num, _ = contact(lambda d, rate: kn * d + eta * rate - m * g, v_in, m, 1e-6)
+check("closed form vs RK4 rebound speed (k_n = 5e4, e = 0.5)", exact_bounce(kn, e, v_in)[0],
+      vout_num, rel=1e-9)
+
+print("Section 3 and 6: MFIX's DEM02 step TCOLL/50 with m* = m/2")
+for kn, want in ((5e4, 6.56e-4), (5e5, 2.07e-4), (5e6, 6.56e-5)):
+    mp = m / 2
+    check(f"e = 1, k_n = {kn:g}: dt", PI / math.sqrt(kn / mp) / 50, want, rel=3e-3)
+check("resting-apex difference 100 m g/(k_n r) at k_n = 5e5, %", 100 * m * g / (5e5 * r),
+      100 * (m * g / 5e5) / r, rel=1e-12)
+
+
+def spectral_radius(mat):
+    """Largest |eigenvalue|: characteristic polynomial by Faddeev-LeVerrier, roots by
+    Durand-Kerner (small matrices only)."""
+    n = len(mat)
+    ident = [[1.0 if i == j else 0.0 for j in range(n)] for i in range(n)]
+
+    def mul(a, b):
+        return [[sum(a[i][k] * b[k][j] for k in range(n)) for j in range(n)] for i in range(n)]
+
+    coeffs, mk = [1.0], [row[:] for row in ident]  # monic: x^n + c1 x^(n-1) + ...
+    for k in range(1, n + 1):
+        am = mul(mat, mk)
+        c = -sum(am[i][i] for i in range(n)) / k
+        coeffs.append(c)
+        mk = [[am[i][j] + (c if i == j else 0.0) for j in range(n)] for i in range(n)]
+    roots = [complex(0.4, 0.9) ** i for i in range(n)]
+    for _ in range(300):
+        new = []
+        for i, x in enumerate(roots):
+            p = 0
+            for c in coeffs:
+                p = p * x + c
+            q = 1
+            for j, y in enumerate(roots):
+                if i != j:
+                    q *= x - y
+            new.append(x - p / q)
+        roots = new
+    return max(abs(x) for x in roots)
+
+
+def step_matrix(step, dim):
+    cols = []
+    for i in range(dim):
+        s = [0.0] * dim
+        s[i] = 1.0
+        cols.append(step(s))
+    return [[cols[j][i] for j in range(dim)] for i in range(dim)]
+
+
+def verlet(wdt, z):
+    # LAMMPS-style velocity Verlet on x'' = -x - 2 z x' (omega0 = 1, dt = wdt); the damping sees
+    # the half-step velocity. State (x, v, a).
+    h = wdt
+
+    def step(s):
+        x, v, a = s
+        vh = v + h / 2 * a
+        x1 = x + h * vh
+        a1 = -x1 - 2 * z * vh
+        return [x1, vh + h / 2 * a1, a1]
+    return step
+
+
+def euler(wdt, z):
+    h = wdt
+
+    def step(s):
+        x, v = s
+        v1 = v + h * (-x - 2 * z * v)
+        return [x + h * v1, v1]
+    return step
+
+
+def ab_mfix(wdt, z):
+    # MFIX: v += dt/2 (3 a - a_prev); x += dt/2 (v_old + v_new). State (x, v, a_prev) with
+    # a = a(x, v) evaluated at the start of the step.
+    h = wdt
+
+    def step(s):
+        x, v, ap = s
+        a = -x - 2 * z * v
+        v1 = v + h / 2 * (3 * a - ap)
+        return [x + h / 2 * (v + v1), v1, a]
+    return step
+
+
+def ab2_plain(wdt, z):
+    # two-step Adams-Bashforth on both x and v. State (x, v, v_prev, a_prev).
+    h = wdt
+
+    def step(s):
+        x, v, vp, ap = s
+        a = -x - 2 * z * v
+        return [x + h / 2 * (3 * v - vp), v + h / 2 * (3 * a - ap), v, a]
+    return step
+
+
+def limit(scheme, dim, z, lo=1e-3, hi=3.0):
+    # largest omega0 dt with spectral radius <= 1 (+1e-12), by scanning then bisecting
+    w = lo
+    while w < hi and spectral_radius(step_matrix(scheme(w, z), dim)) <= 1 + 1e-12:
+        w += 1e-2
+    a, b = w - 1e-2, w
+    for _ in range(40):
+        mid = (a + b) / 2
+        a, b = (mid, b) if spectral_radius(step_matrix(scheme(mid, z), dim)) <= 1 + 1e-12 else (a, mid)
+    return a
+
+
+print("Section 4: stability limits (spectral radius of one step on the damped oscillator)")
+for e, want in ((0.9, 1.93), (0.5, 1.615), (0.1, 1.14)):
+    z = zeta_of(e)
+    formula = 2 * (math.sqrt(1 + z * z) - z)
+    check(f"e = {e}: 2 (sqrt(1 + zeta^2) - zeta)", formula, want, abs_=5e-3)
+    check(f"e = {e}: velocity Verlet's limit", limit(verlet, 3, z), formula, rel=1e-6)
+    check(f"e = {e}: symplectic Euler's limit", limit(euler, 2, z), formula, rel=1e-6)
+check("e -> 0 (zeta = 1): limit 2 (sqrt 2 - 1)", 2 * (math.sqrt(2) - 1), 0.828, abs_=1e-3)
+for wdt in (0.02, 0.05):
+    rho_m = spectral_radius(step_matrix(ab_mfix(wdt, 0.0), 3))
+    rho_p = spectral_radius(step_matrix(ab2_plain(wdt, 0.0), 4))
+    check(f"omega0 dt = {wdt}: MFIX AB growth per step / (omega0 dt)^4", (rho_m - 1) / wdt**4,
+          1 / 8, rel=0.02)
+    check(f"omega0 dt = {wdt}: plain AB2 growth per step / (omega0 dt)^4", (rho_p - 1) / wdt**4,
+          1 / 4, rel=0.02)
+# with the growth per contact held to 1 % (doc/stability.md), MFIX's scheme at e = 1:
+w = 0.2
+for _ in range(40):
+    rho_m = spectral_radius(step_matrix(ab_mfix(w, 0.0), 3))
+    w *= (math.log(1.01) / (PI / w * math.log(rho_m))) ** (1 / 3)
+check("MFIX AB, e = 1: omega0 dt with 1 % growth per contact", w, 0.29, abs_=5e-3)
+for z, want in ((0.02, 0.42), (0.1, 0.65)):
+    check(f"zeta = {z}: plain AB2 stable window", limit(ab2_plain, 4, z), want, abs_=0.01)
+for z, want in ((0.02, 0.56), (0.1, 1.03)):
+    check(f"zeta = {z}: MFIX AB stable window", limit(ab_mfix, 3, z), want, abs_=0.01)
+
+print("Section 5: Hertz")
+gamma = math.gamma
+integral = math.sqrt(PI) * gamma(7 / 5) / gamma(9 / 10)  # int_0^1 dx / sqrt(1 - x^(5/2))
+const = 2 * integral * (15 / 16) ** 0.4
+check("contact time constant", const, 2.868, abs_=5e-4)
+
+
+def hertz_impact(Es, Rs, ms, v):
+    dmax = (15 * ms * v**2 / (16 * Es * math.sqrt(Rs))) ** 0.4
+    fmax = 4 / 3 * Es * math.sqrt(Rs) * dmax**1.5
+    tc = const * (ms**2 / (Rs * Es**2 * v)) ** 0.2
+    return dmax, fmax, tc
+
+
+# Chung and Ooi test 1: two glass spheres at +-10 m/s
+E, nu, rho_g, R = 48e9, 0.2, 2800.0, 0.01
+mg = rho_g * 4 / 3 * PI * R**3
+dmax, fmax, tc = hertz_impact(E / (2 * (1 - nu**2)), R / 2, mg / 2, 20.0)
+check("Chung-Ooi 1: delta_max, um", dmax * 1e6, 274.1, rel=2e-3)
+check("Chung-Ooi 1: F_max, kN", fmax * 1e-3, 10.70, rel=2e-3)
+check("Chung-Ooi 1: t_c, us", tc * 1e6, 40.3, rel=3e-3)
+# the same impact integrated
+Es, Rs, ms = E / (2 * (1 - nu**2)), R / 2, mg / 2
+vout, tsim = contact(lambda d, rate: 4 / 3 * Es * math.sqrt(Rs) * max(d, 0) ** 1.5, 20.0, ms, 1e-8)
+check("Chung-Ooi 1: integrated t_c, us", tsim * 1e6, tc * 1e6, rel=1e-6)
+# Chung and Ooi test 2: Al alloy sphere on a rigid plane at 0.2 m/s
+E, nu, rho_a, R = 70e9, 0.3, 2699.0, 0.1
+ma = rho_a * 4 / 3 * PI * R**3
+dmax, fmax, tc = hertz_impact(E / (1 - nu**2), R, ma, 0.2)
+print(f"  Chung-Ooi 2: delta_max {dmax * 1e6:.4g} um, F_max {fmax * 1e-3:.4g} kN, "
+      f"t_c {tc * 1e6:.4g} us")
+# Damped Hertz with the restitution-based coefficient: restitution and speed
+print("  damped Hertz (gamma_n = 2 sqrt(5/6) |beta| sqrt(S_n m*)), force may pull:")
+for e in (0.9, 0.5, 0.1):
+    beta = math.log(e) / math.sqrt(math.log(e) ** 2 + PI**2)
+    outs = []
+    for v in (0.1, 1.0, 10.0):
+        def fn(d, rate, beta=beta):
+            dpos = max(d, 0.0)
+            sn = 2 * Es * math.sqrt(Rs * dpos)
+            gam = -2 * math.sqrt(5 / 6) * beta * math.sqrt(sn * ms)
+            return 4 / 3 * Es * math.sqrt(Rs) * dpos**1.5 + gam * rate
+        _, _, tc_v = hertz_impact(Es, Rs, ms, v)
+        vo, _ = contact(fn, v, ms, tc_v / 4000)
+        outs.append(vo / v)
+    print(f"    requested e = {e}: e_out at 0.1, 1, 10 m/s = "
+          + ", ".join(f"{x:.7f}" for x in outs))
+
+print("FAILED: " + ", ".join(failures) if failures else "all checks agree")
+raise SystemExit(1 if failures else 0)

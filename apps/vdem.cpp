@@ -1,11 +1,12 @@
 // The vdem command line: list and run verification cases, run scene files.
+#include "data_root.hpp"
 #include "harness/registry.hpp"
 #include "harness/runner.hpp"
+#include "harness/stability_map.hpp"
 #include "harness/study.hpp"
 #include "io/scene_outputs.hpp"
 #include "io/scene_yaml.hpp"
 #include "simulation/simulation.hpp"
-#include "stability/stability_map.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -19,10 +20,6 @@
 #include <fstream>
 #include <optional>
 
-#ifndef VDEM_DATA_ROOT
-#define VDEM_DATA_ROOT "."
-#endif
-
 namespace {
 
 // Exit codes: 0 success / verdict PASS, 1 verdict FAIL, 2 bad input, 3 unstable run.
@@ -31,12 +28,13 @@ constexpr int kFail = 1, kBadInput = 2, kUnstable = 3;
 using namespace vdem;
 using namespace vdem::verification;
 
-int list_cases(const Registry& reg) {
+int list_cases(const Registry& reg, const std::string& data_root) {
   for (const auto& c : reg.cases()) {
     fmt::print("{}\n  {}\n  source: {}\n", c->name(), c->requirement(), c->source());
     for (const std::string& v : c->variants())
       fmt::print("  variant {}: {} points\n", v, c->points(v).size());
   }
+  fmt::print("data root: {}\n", data_root);
   return 0;
 }
 
@@ -251,9 +249,10 @@ int run_scene(const std::string& file, const std::optional<std::string>& output_
 int main(int argc, char** argv) {
   CLI::App app{"vdem: a verified discrete element method framework"};
   app.require_subcommand(1);
-  std::string data_root = VDEM_DATA_ROOT;
-  app.add_option("--data-root", data_root, "folder holding data/ and verification/")
-      ->capture_default_str();
+  std::string data_root_option;
+  app.add_option("--data-root", data_root_option,
+                 "folder holding data/ and verification/cases/ (default: $VDEM_DATA_ROOT, "
+                 "else the program's folder/../share/vdem)");
 
   auto* list = app.add_subcommand("list", "list the verification cases");
 
@@ -319,6 +318,11 @@ int main(int argc, char** argv) {
     if (*run)
       return run_scene(scene_file,
                        output_dir.empty() ? std::nullopt : std::optional<std::string>(output_dir));
+    if (*bench)
+      return bench_scene(bench_file, settle, bench_steps, searches, thread_counts, all_pairs_steps,
+                         json);
+    // Only the commands below read the program's own data (cases, their scenes and tables).
+    const std::string data_root = find_data_root(data_root_option);
     if (*map) {
       std::filesystem::create_directories(std::filesystem::path(map_csv).parent_path());
       const int disagree = write_stability_map(data_root, map_csv);
@@ -327,12 +331,9 @@ int main(int argc, char** argv) {
                  map_csv, disagree);
       return disagree == 0 ? 0 : kFail;
     }
-    if (*bench)
-      return bench_scene(bench_file, settle, bench_steps, searches, thread_counts, all_pairs_steps,
-                         json);
     const Registry reg = make_registry(data_root);
     if (*list)
-      return list_cases(reg);
+      return list_cases(reg, data_root);
     if (*ctest)
       return write_ctest_script(reg, ctest_file, exe, data_root);
     if (*study) {
@@ -350,14 +351,11 @@ int main(int argc, char** argv) {
       write_study_csv(csv_path, *sc, r);
       const StudySpec spec = sc->study_spec();
       bool ok = true;
-      for (const auto& [name, order] : r.observed_order) {
-        const auto e = spec.expected_order.find(name);
-        const bool has = e != spec.expected_order.end();
-        const bool pass = has && std::abs(order - e->second) <= spec.order_tolerance;
-        ok = ok && pass;
-        fmt::print("{}: observed order {:.3f} (expected {} +- {}): {}\n", name, order,
-                   has ? fmt::format("{}", e->second) : "?", spec.order_tolerance,
-                   pass ? "PASS" : "FAIL");
+      for (const OrderVerdict& v : judge_orders(spec, r)) {
+        ok = ok && v.passed;
+        fmt::print("{}: observed order {:.3f} (expected {} +- {}): {}\n", v.integrator,
+                   v.observed, v.expected ? fmt::format("{}", *v.expected) : "?", v.tolerance,
+                   v.passed ? "PASS" : "FAIL");
       }
       fmt::print("why: {}\nCSV written to {}\n", spec.why, csv_path);
       return expect_integrator.empty() || ok ? 0 : kFail;
@@ -382,6 +380,9 @@ int main(int argc, char** argv) {
         passed = passed && k.passed;
     }
     return passed ? 0 : kFail;
+  } catch (const DataRootError& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kBadInput;
   } catch (const InputError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return kBadInput;

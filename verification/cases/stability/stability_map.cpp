@@ -1,4 +1,4 @@
-#include "stability/stability_map.hpp"
+#include "harness/stability_map.hpp"
 
 #include "scene/stability.hpp"
 #include "stability/bounce_runs.hpp"

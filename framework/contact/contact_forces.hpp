@@ -246,9 +246,10 @@ private:
     return Model::continues_below_zero ? delta : std::max(delta, 0.0);
   }
 
-  // The contact of particle i with wall w at overlap delta: geometry, model, sums into p.
+  // The contact of particle i with wall w at overlap delta: its geometry, through the model.
   // The contact point is taken in the middle of the overlap, r - delta/2 from the centre.
-  void apply_wall(Particles& p, std::size_t i, std::size_t w, double delta, std::size_t entry) {
+  ContactResult wall_result(const Particles& p, std::size_t i, std::size_t w, double delta,
+                            std::size_t entry) {
     const Plane& pl = planes_[w];
     ContactGeometry g;
     g.normal = pl.normal;
@@ -260,7 +261,10 @@ private:
     g.pair = wall_pair(p, i);
     State scratch{};
     State& state = history_of(wall_history_, entry, scratch);
-    const ContactResult c = wall_model_.template evaluate<false>(g, state, dt_);
+    return wall_model_.template evaluate<false>(g, state, dt_);
+  }
+  void apply_wall(Particles& p, std::size_t i, std::size_t w, double delta, std::size_t entry) {
+    const ContactResult c = wall_result(p, i, w, delta, entry);
     p.force[i] += c.force;
     if (rotating(p))
       p.torque[i] += c.torque_i;
@@ -283,28 +287,35 @@ private:
     (void)h, (void)k;
   }
 
+  // Sums in registers, stores once: this runs at every step of a particle resting on a wall.
   Vec3 wall_pass(Particles& p, std::size_t i, double& deepest) override {
     const Vec3 x = p.position[i];
     const double r = p.radius[i];
-    p.force[i].setZero();
-    p.contacts[i] = 0;
-    if (rotating(p))
-      p.torque[i].setZero();
+    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+    int contacts = 0;
     double gap = std::numeric_limits<double>::infinity();
     for (std::size_t w = 0; w < planes_.size(); ++w) {
       const double delta = overlap(planes_[w], x, r);
       gap = std::min(gap, -delta);
       if (delta > 0.0) {
-        apply_wall(p, i, w, delta, i * planes_.size() + w);
+        const ContactResult c = wall_result(p, i, w, delta, i * planes_.size() + w);
+        f += c.force;
+        if (rotating(p))
+          t += c.torque_i;
+        ++contacts;
         deepest = std::max(deepest, delta / r);
       } else {
         end_history(wall_history_, i * planes_.size() + w);
       }
     }
     set_clearance(i, x, r, gap);
-    if (rotating(p))
-      p.angular_acceleration[i] = p.torque[i] * p.inv_inertia[i];
-    return p.force[i] * p.inv_mass[i] + gravity_;
+    p.force[i] = f;
+    p.contacts[i] = contacts;
+    if (rotating(p)) {
+      p.torque[i] = t;
+      p.angular_acceleration[i] = t * p.inv_inertia[i];
+    }
+    return f * p.inv_mass[i] + gravity_;
   }
   // Without a search, wall contact k is particle slot k / walls x wall k % walls.
   void prepare_wall_entries(const Particles& p) override {
@@ -340,8 +351,8 @@ private:
   };
 
   // Which wall contacts (by entry) and pair-list entries touch at this state.
-  void touching(const Particles& p, std::vector<std::uint8_t>& walls,
-                std::vector<std::uint8_t>& pairs) const {
+  [[gnu::always_inline]] void touching(const Particles& p, std::vector<std::uint8_t>& walls,
+                                       std::vector<std::uint8_t>& pairs) const {
     walls.clear();
     pairs.clear();
     if (search_) {
@@ -392,8 +403,9 @@ private:
     std::uint32_t j;
     Vec3 f, t;
   };
-  void pair_row(Particles& p, std::size_t i, const HalfList& list, std::size_t direct_end,
-                std::vector<Ghost>* ghosts) {
+  // Inlined: a call per row costs as much as a short row's work.
+  [[gnu::always_inline]] void pair_row(Particles& p, std::size_t i, const HalfList& list,
+                                       std::size_t direct_end, std::vector<Ghost>* ghosts) {
     const Vec3 xi = p.position[i], vi = p.velocity[i];
     const double ri = p.radius[i];
     const bool rot = rotating(p);
@@ -467,7 +479,7 @@ private:
     }
 #endif
     for (std::size_t i = 0; i < n; ++i)
-      pair_row(p, i, list, n, nullptr);
+      pair_row(p, i, list, n, &unused_ghosts_); // j < n always: none is queued
   }
 
   Model pair_model_;
@@ -475,6 +487,7 @@ private:
   double dt_;
   std::vector<WallCandidate> wall_candidates_;
   std::vector<std::vector<Ghost>> ghosts_;
+  std::vector<Ghost> unused_ghosts_;
   ContactHistory<State> pair_history_, wall_history_;
   std::vector<std::uint8_t> wall_active_, pair_active_;   // the frozen set
   mutable std::vector<std::uint8_t> wall_now_, pair_now_; // scratch for changed()

@@ -1,7 +1,7 @@
 #pragma once
 // Hertz normal contact with the dashpot set from a restitution coefficient, as in LIGGGHTS,
-// Chrono and LAMMPS `coeff_restitution` (doc/physics.md section 5; Tsuji et al. 1992 for the
-// dashpot's form, Antypov and Elliott 2011 for its restitution):
+// Chrono and LAMMPS `coeff_restitution` (doc/physics.md section 5; Hertz 1882 and Johnson,
+// Contact Mechanics, chapter 4, for the elastic law):
 //   S_n = 2 E* sqrt(R* delta), k_n = (4/3) E* sqrt(R* delta) = (2/3) S_n,
 //   F_n = k_n delta + 2 sqrt(5/6) |beta| sqrt(S_n m*) d(delta)/dt,
 //   beta = ln e / sqrt(ln^2 e + pi^2).

@@ -29,7 +29,8 @@ std::vector<std::string> integrator_names();
 // runs them particle by particle in one fused pass instead (Engine), which gives the same
 // numbers since each particle's forces then depend only on its own state.
 template <class Staged, class Evaluate>
-void staged_step(Staged& integ, Particles& p, double dt, int threads, Evaluate&& evaluate) {
+[[gnu::always_inline]] inline void staged_step(Staged& integ, Particles& p, double dt, int threads,
+                                               Evaluate&& evaluate) {
   integ.prepare(p);
   const bool rot = p.rotates();
   for_each_index(p.size(), threads, [&](std::size_t i) {
@@ -127,41 +128,44 @@ struct EventRk4 {
   struct Buffers {
     std::vector<Vec3> y0, r0, k, sum;
   };
-  std::vector<Buffers> buf;
+  std::array<Buffers, 3> buf;
 
-  template <class System> void rk4(OdeState& ode, double h, System& sys) {
+  // One RK4 substep of length h over the N first-order pairs. N is a compile-time count (2:
+  // translation; 3: with rotation), so each particle's pairs are handled in one loop.
+  template <std::size_t N, class System> void rk4(OdeState& ode, double h, System& sys) {
+    const std::size_t n = ode[0].value->size();
     // k1 from the rates already at the start state.
-    for (std::size_t b = 0; b < ode.size(); ++b) {
+    for (std::size_t b = 0; b < N; ++b) {
       buf[b].k = *ode[b].rate;
       buf[b].sum = buf[b].k;
     }
     const double c[3] = {0.5 * h, 0.5 * h, h}, w[3] = {2.0, 2.0, 1.0};
     for (int s = 0; s < 3; ++s) {
-      for (std::size_t b = 0; b < ode.size(); ++b) {
-        std::vector<Vec3>& y = *ode[b].value;
-        for (std::size_t i = 0; i < y.size(); ++i)
-          y[i] = buf[b].y0[i] + c[s] * buf[b].k[i];
-      }
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t b = 0; b < N; ++b)
+          (*ode[b].value)[i] = buf[b].y0[i] + c[s] * buf[b].k[i];
       sys();
-      for (std::size_t b = 0; b < ode.size(); ++b) {
-        const std::vector<Vec3>& r = *ode[b].rate;
-        for (std::size_t i = 0; i < r.size(); ++i) {
-          buf[b].k[i] = r[i];
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t b = 0; b < N; ++b) {
+          buf[b].k[i] = (*ode[b].rate)[i];
           buf[b].sum[i] += w[s] * buf[b].k[i];
         }
-      }
     }
-    for (std::size_t b = 0; b < ode.size(); ++b) {
-      std::vector<Vec3>& y = *ode[b].value;
-      for (std::size_t i = 0; i < y.size(); ++i)
-        y[i] = buf[b].y0[i] + h / 6.0 * buf[b].sum[i];
-    }
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t b = 0; b < N; ++b)
+        (*ode[b].value)[i] = buf[b].y0[i] + h / 6.0 * buf[b].sum[i];
     sys(); // rates at the end state (still frozen)
   }
 
   template <class System> void step(Particles& p, double dt, int /*threads*/, System&& sys) {
     OdeState ode = ode_pairs(p);
-    buf.resize(ode.size());
+    if (ode.size() == 3)
+      step_with<3>(ode, dt, sys);
+    else
+      step_with<2>(ode, dt, sys);
+  }
+
+  template <std::size_t N, class System> void step_with(OdeState& ode, double dt, System& sys) {
     double remaining = dt;
     bool first = true, settled = false;
     while (remaining > 0.0) {
@@ -171,17 +175,19 @@ struct EventRk4 {
       if (!first)
         sys();
       first = false;
-      for (std::size_t b = 0; b < ode.size(); ++b) {
+      for (std::size_t b = 0; b < N; ++b) {
         buf[b].y0 = *ode[b].value;
-        buf[b].r0 = *ode[b].rate;
+        if (!ode[b].rate_is_a_value)
+          buf[b].r0 = *ode[b].rate;
       }
       const auto restart = [&] {
-        for (std::size_t b = 0; b < ode.size(); ++b)
+        for (std::size_t b = 0; b < N; ++b) {
           *ode[b].value = buf[b].y0;
-        for (std::size_t b = 0; b < ode.size(); ++b)
-          *ode[b].rate = buf[b].r0;
+          if (!ode[b].rate_is_a_value)
+            *ode[b].rate = buf[b].r0;
+        }
       };
-      rk4(ode, remaining, sys);
+      rk4<N>(ode, remaining, sys);
       if (!sys.changed()) {
         settled = true; // the frozen set is the touching set at the end: rates agree
         break;
@@ -190,11 +196,11 @@ struct EventRk4 {
       while (hi - lo > 1e-13 * dt) {
         const double mid = 0.5 * (lo + hi);
         restart();
-        rk4(ode, mid, sys);
+        rk4<N>(ode, mid, sys);
         (sys.changed() ? hi : lo) = mid;
       }
       restart();
-      rk4(ode, hi, sys); // just past the event, the old set continued across it
+      rk4<N>(ode, hi, sys); // just past the event, the old set continued across it
       remaining -= hi;
       if (remaining <= 1e-13 * dt)
         break;

@@ -21,6 +21,7 @@ enum class Block { Translation, Rotation };
 struct OdePair {
   std::vector<Vec3>* value;
   std::vector<Vec3>* rate;
+  bool rate_is_a_value = false; // the rate is another pair's value (x' = v): saved with it
 };
 
 // The state of p as first-order pairs: (x, v), (v, a), and (omega, alpha) when p rotates.
@@ -31,7 +32,7 @@ struct OdeState {
   OdePair& operator[](std::size_t b) { return pairs[b]; }
 };
 inline OdeState ode_pairs(Particles& p) {
-  OdeState s{{{{&p.position, &p.velocity}, {&p.velocity, &p.acceleration}, {}}}, 2};
+  OdeState s{{{{&p.position, &p.velocity, true}, {&p.velocity, &p.acceleration}, {}}}, 2};
   if (p.rotates())
     s.pairs[s.count++] = {&p.angular_velocity, &p.angular_acceleration};
   return s;

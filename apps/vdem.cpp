@@ -1,5 +1,6 @@
 // The vdem command line: list and run verification cases, run scene files.
 #include "core/simulation.hpp"
+#include "harness/case_config.hpp"
 #include "harness/registry.hpp"
 #include "harness/runner.hpp"
 #include "harness/study.hpp"
@@ -41,9 +42,12 @@ int list_cases(const Registry& reg) {
 }
 
 // Writes a CTest script with one test per case, variant and point (and one per sweep), so that
-// the test list always follows the registry and its YAML files.
+// the test list always follows the registry and its YAML files. Every case is audited first (each
+// point prepared, every key of its YAML read), so a build whose cases leave a key unread fails.
 int write_ctest_script(const Registry& reg, const std::string& path, const std::string& exe,
                        const std::string& root) {
+  for (const auto& c : reg.cases())
+    audit_case(*c);
   std::ofstream out(path);
   if (!out) {
     fmt::print(stderr, "{}: cannot be created for writing\n", path);
@@ -341,6 +345,7 @@ int main(int argc, char** argv) {
         fmt::print(stderr, "vdem study: unknown case '{}' (see vdem list)\n", study_case);
         return kBadInput;
       }
+      audit_case(*sc);
       std::vector<std::string> integs = integrator_names();
       if (!expect_integrator.empty())
         integs = {expect_integrator};
@@ -367,6 +372,7 @@ int main(int argc, char** argv) {
       fmt::print(stderr, "vdem verify: unknown case '{}' (see vdem list)\n", case_name);
       return kBadInput;
     }
+    audit_case(*c); // every key of its YAML read, before anything runs
     if (!point.empty())
       opts.point = point;
     if (!csv.empty())
@@ -379,7 +385,7 @@ int main(int argc, char** argv) {
     if (sweep_only) {
       passed = !r.sweep_checks.empty();
       for (const Check& k : r.sweep_checks)
-        passed = passed && k.passed;
+        passed = passed && k.passed();
     }
     return passed ? 0 : kFail;
   } catch (const InputError& e) {

@@ -3,8 +3,11 @@ include(GoogleTest)
 
 add_executable(vdem_unit_tests
   test_analytic.cpp
+  test_case_config.cpp
+  test_checks.cpp
   test_damping.cpp
   test_engine.cpp
+  test_harness_helpers.cpp
   test_integrators.cpp
   test_neighbor.cpp
   test_registry.cpp

@@ -1,6 +1,7 @@
 // Composition and the step loop: what a scene declares is what is built; pair forces obey
 // Newton's third law; a run that goes unstable stops with a message that says why.
 #include "core/simulation.hpp"
+#include "harness/sums.hpp"
 #include "io/scene_yaml.hpp"
 
 #include <gtest/gtest.h>
@@ -34,12 +35,7 @@ time_step: {fraction_of_collision_time: 0.01}
 end_time: 0.1
 )";
 
-Vec3 momentum(const Particles& p) {
-  Vec3 m = Vec3::Zero();
-  for (std::size_t i = 0; i < p.size(); ++i)
-    m += p.mass[i] * p.velocity[i];
-  return m;
-}
+using verification::momentum;
 
 } // namespace
 

@@ -2,6 +2,7 @@
 // sparse, touching walls and corners) and after many steps of motion. Energy and momentum on a
 // gas of elastic particles.
 #include "core/simulation.hpp"
+#include "harness/sums.hpp"
 #include "neighbor/neighbor_search.hpp"
 
 #include <gtest/gtest.h>
@@ -172,18 +173,11 @@ TEST(NeighborSearch, SameTrajectoryAfterManySteps) {
 
 TEST(ElasticGas, MomentumConservedToRoundOffWithoutWalls) {
   Scene s = gas_scene(NeighborMethod::VerletList, false);
-  Vec3 p0 = Vec3::Zero();
-  double m_sum = 0.0;
   const Particles initial = make_particles(s);
-  for (std::size_t i = 0; i < initial.size(); ++i) {
-    p0 += initial.mass[i] * initial.velocity[i];
-    m_sum += initial.mass[i] * initial.velocity[i].norm();
-  }
+  const Vec3 p0 = verification::momentum(initial);
+  const double m_sum = verification::momentum_magnitudes(initial);
   with_run(s, 2000, [&](const auto& e) {
-    Vec3 p1 = Vec3::Zero();
-    for (std::size_t i = 0; i < e.particles().size(); ++i)
-      p1 += e.particles().mass[i] * e.particles().velocity[i];
-    EXPECT_LT((p1 - p0).norm(), 1e-13 * m_sum);
+    EXPECT_LT((verification::momentum(e.particles()) - p0).norm(), 1e-13 * m_sum);
   });
 }
 

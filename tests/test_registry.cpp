@@ -15,7 +15,9 @@ public:
   std::string source() const override { return "s"; }
   std::string tolerances() const override { return "t"; }
   std::vector<Point> points(const std::string&) const override { return {}; }
-  PointResult run(const Point& p, const std::string&) const override { return {p, {}, {}, {}}; }
+  PointRun prepare(const Point& p, const std::string&) const override {
+    return [p] { return PointResult{p, {}, {}, {}}; };
+  }
 
 private:
   std::string n_;

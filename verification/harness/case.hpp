@@ -2,26 +2,94 @@
 // What a verification case is: a named requirement with its source, a sweep of parameter points,
 // and for each point observables set against analytic references, with checks that give a
 // verdict. Cases drive the framework only through its public API.
+#include <functional>
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace vdem::verification {
+
+// The keys of one case's YAML file, and which of them have been read. Every leaf key (a number,
+// a string, a list) is declared when the file is loaded and marked when the harness or the case
+// reads it; a key nobody reads is an input error (CaseConfig::require_all_read, audit_case).
+class KeyLog {
+public:
+  explicit KeyLog(std::string file) : file_(std::move(file)) {}
+  const std::string& file() const { return file_; }
+  void declare(const std::string& key, int line) { declared_.emplace_back(key, line); }
+  void mark(const std::string& key) { read_.insert(key); }
+  bool was_read(const std::string& key) const { return read_.count(key) > 0; }
+  // Declared keys never marked, in file order, with their line (0-based, -1 if unknown).
+  std::vector<std::pair<std::string, int>> unread() const;
+  // Throws the InputError "FILE:LINE: KEY: never read by the case" of the first unread key.
+  void require_all_read() const;
+
+private:
+  std::string file_;
+  std::vector<std::pair<std::string, int>> declared_;
+  std::set<std::string> read_;
+};
 
 struct Point {
   std::string label;                          // e.g. "kn5e5.en0.9": the CTest name suffix
   std::map<std::string, double> values;       // the swept parameters
   std::map<std::string, std::string> options; // named choices (a law, a scheme)
+  // Where its values come from in the case's YAML ("points[2]", or "sweep" for a sweep's
+  // points), and the log that value() and option() mark them in (none: not tracked).
+  std::string origin;
+  std::shared_ptr<KeyLog> log;
+
+  // The value or option of that name, marked as read; an InputError naming the key if absent.
+  double value(const std::string& name) const;
+  const std::string& option(const std::string& name) const;
+  bool has(const std::string& name) const { return values.count(name) || options.count(name); }
 };
 
-struct Check {
-  std::string what;    // what is compared, in words
-  double measured = 0; // the observed quantity
-  double limit = 0;    // the bound it must stay within
-  bool passed = false;
-  std::string note; // where the limit comes from, or why a check does not apply
+// One comparison of a measured value with its limit. Whether it passed is derived from the two
+// by the function that made it (at_most, at_least, below, within, is_true), never set by hand;
+// a NaN measured value or limit fails every kind of check.
+class Check {
+public:
+  const std::string& what() const { return what_; }  // what is compared, in words
+  double measured() const { return measured_; }      // the observed quantity (or |difference|)
+  double limit() const { return limit_; }            // the bound it must stay within
+  const char* relation() const { return relation_; } // "<=", ">=", "<", or "==" (is_true)
+  bool passed() const { return passed_; }
+  const std::string& note() const { return note_; } // where the limit comes from
+
+  friend Check at_most(std::string what, double measured, double limit, std::string note);
+  friend Check at_least(std::string what, double measured, double limit, std::string note);
+  friend Check below(std::string what, double measured, double limit, std::string note);
+  friend Check within(std::string what, double measured, double reference, double tolerance,
+                      std::string note);
+  friend Check is_true(std::string what, bool fact, std::string note);
+
+private:
+  Check(std::string what, double measured, double limit, const char* relation, bool passed,
+        std::string note)
+      : what_(std::move(what)), measured_(measured), limit_(limit), relation_(relation),
+        passed_(passed), note_(std::move(note)) {}
+  std::string what_;
+  double measured_, limit_;
+  const char* relation_;
+  bool passed_;
+  std::string note_;
 };
+
+// measured <= limit.
+Check at_most(std::string what, double measured, double limit, std::string note = {});
+// measured >= limit.
+Check at_least(std::string what, double measured, double limit, std::string note = {});
+// measured < limit (strictly: "must shrink").
+Check below(std::string what, double measured, double limit, std::string note = {});
+// |measured - reference| <= tolerance; the check's measured value is |measured - reference|.
+Check within(std::string what, double measured, double reference, double tolerance,
+             std::string note = {});
+// A fact that holds or not: measured 1 or 0, limit 1.
+Check is_true(std::string what, bool fact, std::string note = {});
 
 // A table of numbers with named columns, printed on the terminal and written as CSV.
 struct Table {
@@ -44,7 +112,7 @@ struct PointResult {
   RunStats stats;
   bool passed() const {
     for (const Check& c : checks)
-      if (!c.passed)
+      if (!c.passed())
         return false;
     return !checks.empty();
   }
@@ -58,7 +126,7 @@ struct SweepResult {
       if (!p.passed())
         return false;
     for (const Check& c : sweep_checks)
-      if (!c.passed)
+      if (!c.passed())
         return false;
     return !points.empty();
   }
@@ -87,6 +155,9 @@ struct StudyRun {
   double wall_seconds = 0;
 };
 
+// The run of one point, prepared: everything it reads from the case's YAML has been read.
+using PointRun = std::function<PointResult()>;
+
 class Case {
 public:
   virtual ~Case() = default;
@@ -97,7 +168,16 @@ public:
   // Named ways of running the case; the first is the default.
   virtual std::vector<std::string> variants() const { return {"default"}; }
   virtual std::vector<Point> points(const std::string& variant) const = 0;
-  virtual PointResult run(const Point& point, const std::string& variant) const = 0;
+  // Reads all that a run of this point needs from the case's YAML (settings, limits, reference
+  // files' names) and builds its scene, without running; the returned function runs it. The
+  // audit (audit_case) prepares every point of every variant and then asks check_keys_read, so a
+  // key only a run would read must be read here.
+  virtual PointRun prepare(const Point& point, const std::string& variant) const = 0;
+  PointResult run(const Point& point, const std::string& variant) const {
+    return prepare(point, variant)();
+  }
+  // Throws an InputError naming the file and the first key of its YAML that nothing has read.
+  virtual void check_keys_read() const {}
   // CTest labels of its tests: verification cases check analytic values; stability cases
   // (label stability) check that a hard setting stays bounded or is detected.
   virtual std::vector<std::string> labels() const { return {"verification"}; }

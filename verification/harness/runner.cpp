@@ -18,10 +18,10 @@ std::string verdict(bool passed) {
 
 void print_checks(const std::vector<Check>& checks, std::FILE* out) {
   for (const Check& k : checks) {
-    fmt::print(out, "  [{}] {}: {:.4g} (limit {:.4g})", verdict(k.passed), k.what, k.measured,
-               k.limit);
-    if (!k.note.empty())
-      fmt::print(out, "  -- {}", k.note);
+    fmt::print(out, "  [{}] {}: {:.4g} (limit {} {:.4g})", verdict(k.passed()), k.what(),
+               k.measured(), k.relation(), k.limit());
+    if (!k.note().empty())
+      fmt::print(out, "  -- {}", k.note());
     fmt::print(out, "\n");
   }
 }

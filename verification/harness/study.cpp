@@ -1,5 +1,7 @@
 #include "harness/study.hpp"
 
+#include "harness/fit.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -23,7 +25,7 @@ StudyResult run_study(const Case& c, const std::vector<std::string>& integrators
   const int total = static_cast<int>(integrators.size()) * spec.count;
   int done = 0;
   for (const std::string& integ : integrators) {
-    std::vector<double> log_dt, log_err;
+    std::vector<double> fit_dt, fit_err;
     for (int i = 0; i < spec.count; ++i) {
       const double f = spec.max_fraction *
                        std::pow(spec.min_fraction / spec.max_fraction, i / double(spec.count - 1));
@@ -38,8 +40,8 @@ StudyResult run_study(const Case& c, const std::vector<std::string>& integrators
       run.wall_seconds = walls[walls.size() / 2];
       result.runs.push_back(run);
       if (f <= spec.fit_below * (1 + 1e-12) && run.rms_error > 0) {
-        log_dt.push_back(std::log(run.dt));
-        log_err.push_back(std::log(run.rms_error));
+        fit_dt.push_back(run.dt);
+        fit_err.push_back(run.rms_error);
       }
       if (progress)
         fmt::print(progress,
@@ -48,14 +50,7 @@ StudyResult run_study(const Case& c, const std::vector<std::string>& integrators
                    ++done, total, integ, f, run.max_error, run.rms_error, run.wall_seconds);
     }
     // Least-squares slope of log(error) against log(dt).
-    const double n = static_cast<double>(log_dt.size());
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
-    for (std::size_t k = 0; k < log_dt.size(); ++k) {
-      sx += log_dt[k], sy += log_err[k], sxx += log_dt[k] * log_dt[k],
-          sxy += log_dt[k] * log_err[k];
-    }
-    result.observed_order[integ] =
-        n >= 2 ? (n * sxy - sx * sy) / (n * sxx - sx * sx) : std::nan("");
+    result.observed_order[integ] = power_law_exponent(fit_dt, fit_err);
   }
   return result;
 }

@@ -1,5 +1,5 @@
-# DEM02, the bouncing particle of the MFIX verification manual. Read by dem02.cpp; tolerances are
-# explained in README.md beside this file.
+# DEM02, the bouncing particle of the MFIX verification manual. Read by dem02.cpp through the
+# harness's CaseConfig; tolerances are explained in README.md beside this file.
 name: DEM02
 requirement: >-
   The apex height of a smooth sphere after each of its first 10 bounces on a rigid floor shall
@@ -7,8 +7,10 @@ requirement: >-
   difference from the hard-sphere formula shall equal the exact model's and shrink as k_n grows.
 source: MFIX verification manual, section 4.2 (DEM02, bouncing particle), figs. 4.5 and 4.6
 scene: data/scenes/dem02.yaml
+# 18 points, the first list outermost; {k_n} in the label is the value as written here.
 sweep:
-  k_n: [5.0e4, 5.0e5, 5.0e6]            # N/m
+  label: kn{k_n}.en{e_n:.1f}
+  k_n: [5e4, 5e5, 5e6]                  # N/m
   e_n: [0.5, 0.6, 0.7, 0.8, 0.9, 1.0]
 variants:
   default:
@@ -19,6 +21,8 @@ variants:
     bounces: 10
     end_time: 10.0
     tolerances:
+      # |apex - exact soft-contact apex| and |% difference from hard sphere - exact model's|:
+      # the issue's bound (README: velocity Verlet at t_c/2000 measures 0.037 %).
       error_vs_exact_percent: 0.1
   mfix:
     integrator: adams_bashforth_mfix
@@ -45,6 +49,6 @@ study:
   why: >-
     The force switches on with a jump (the dashpot term at the first instant of overlap), and none
     of these schemes locates the onset inside its step, so each loses a first-order amount at
-    every impact whatever its order on smooth problems (references.md section 3; Tuley et al.
-    2010). event_rk4 locates each contact's start and end inside the step and integrates the
+    every impact whatever its order on smooth problems (doc/physics.md section 3; Tuley et al.
+    2010, Comput. Chem. Eng. 34:886). event_rk4 locates each contact's start and end inside the step and integrates the
     frozen, smooth contact with RK4, so it keeps RK4's fourth order (free flight is exact).

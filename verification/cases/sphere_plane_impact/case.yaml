@@ -6,15 +6,17 @@ requirement: >-
   law within 1e-3, and with the contact time, maximum overlap and maximum force of the analytic
   solution (Hertz with E* = E / (1 - nu^2), R* = R, m* = m: Chung and Ooi test 2; or the linear
   spring-dashpot) within 0.1 %.
-source: Chung and Ooi 2011 (Granular Matter 13:643), test 2; references.md sections 2, 5 and 6
-# Aluminium alloy sphere, R = 0.1 m, 0.2 m/s onto a rigid plane (Chung and Ooi test 2).
-sphere: {radius: 0.1, density: 2699.0, youngs_modulus: 7.0e10, poisson_ratio: 0.3, speed: 0.2}
-lsd_stiffness: 1.0e8        # N/m, for the linear spring-dashpot points
-integrator: velocity_verlet
-steps_per_contact: 2000     # dt = (analytic contact time) / this
+source: >-
+  Chung and Ooi 2011 (Granular Matter 13:643), test 2; doc/physics.md sections 1, 5 and 6
+settings:
+  # Aluminium alloy sphere, R = 0.1 m, 0.2 m/s onto a rigid plane (Chung and Ooi test 2).
+  sphere: {radius: 0.1, density: 2699.0, youngs_modulus: 7.0e10, poisson_ratio: 0.3, speed: 0.2}
+  lsd_stiffness: 1.0e8        # N/m, for the linear spring-dashpot points
+  integrator: velocity_verlet
+  steps_per_contact: 2000     # dt = (analytic contact time) / this
 tolerances:
-  restitution_absolute: 1.0e-3
-  relative_error: 1.0e-3
+  restitution_absolute: 1.0e-3  # |e_out - e|, Chrono's bound for its contact models
+  relative_error: 1.0e-3        # contact time, overlap, force vs the analytic values
 points:
   - {label: hertz.e1.0, law: hertz, e_n: 1.0}
   - {label: hertz.e0.8, law: hertz, e_n: 0.8}

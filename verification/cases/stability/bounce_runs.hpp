@@ -7,7 +7,6 @@
 #include "probes/apex_probe.hpp"
 
 #include <chrono>
-#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -21,10 +20,11 @@ struct BounceRun {
   Particles end;
 };
 
-// DEM02's scene (data/scenes/dem02.yaml) with this contact, integrator and step, no outputs.
-inline Scene bouncing_scene(const std::string& data_root, double k_n, double e_n,
+// A bouncing-particle scene file (DEM02's, data/scenes/dem02.yaml, for the stability cases) with
+// this contact, integrator and step, no outputs.
+inline Scene bouncing_scene(const std::string& scene_file, double k_n, double e_n,
                             IntegratorKind integrator, TimeStepSpec step, double end_time) {
-  Scene s = load_scene((std::filesystem::path(data_root) / "data/scenes/dem02.yaml").string());
+  Scene s = load_scene(scene_file);
   s.contact.k_n = s.contact.k_n_wall = k_n;
   s.contact.e_n = s.contact.e_n_wall = e_n;
   s.integrator = integrator;
@@ -83,10 +83,20 @@ inline std::string refusal_of(const Scene& s) {
 }
 
 inline IntegratorKind integrator_option(const Point& p) {
-  const auto k = integrator_from_string(p.options.at("integrator"));
+  const std::string& name = p.option("integrator");
+  const auto k = integrator_from_string(name);
   if (!k)
-    throw std::invalid_argument("unknown integrator '" + p.options.at("integrator") + "'");
+    throw InputError(p.log ? p.log->file() : "(case)", p.origin + ".integrator",
+                     "unknown integrator '" + name + "'");
   return *k;
+}
+
+// Height of a particle's centre above the scene's floor plane at the start.
+inline double release_height(const Scene& s, std::size_t i = 0) {
+  const PlaneWall* floor = floor_wall(s);
+  if (!floor)
+    throw InputError(s.source, "walls", "needs a floor: a wall whose normal points up");
+  return floor->signed_distance(s.particles[i].position);
 }
 
 } // namespace vdem::verification

@@ -21,7 +21,8 @@ namespace {
 // blowing up, which is as wrong for a particle that should rest.
 bool oscillation_stable(const std::string& root, IntegratorKind integ, double w_dt, double e) {
   const double k = 5e6;
-  Scene s = bouncing_scene(root, k, e, integ, {TimeStepSpec::Kind::Value, 1e-6}, 1.0);
+  Scene s = bouncing_scene(root + "/data/scenes/dem02.yaml", k, e, integ,
+                           {TimeStepSpec::Kind::Value, 1e-6}, 1.0);
   const double m = make_particles(s).mass[0], g = s.gravity.norm(), w = std::sqrt(k / m);
   s.time_step.value = w_dt / w;
   const double static_overlap = m * g / k, r = s.particles[0].radius;

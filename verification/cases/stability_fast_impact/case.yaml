@@ -5,9 +5,14 @@ requirement: >-
   A particle striking the floor so fast that it travels more than 0.2 of its radius in one step
   shall be refused before the run, and, run anyway, either rebound without its centre ever
   crossing the floor or stop with an error that says so: never pass silently through a wall.
-source: references.md section 4 (LIGGGHTS fix check/timestep/gran warns on travel per step)
-step: 1.0e-5          # s
-omega0_dt: 0.5        # the wall contact's stiffness, set so that the contact itself is resolvable
+source: >-
+  doc/physics.md section 4; LIGGGHTS documentation, fix check/timestep/gran (it warns when a
+  particle travels more than the neighbour skin in one step)
+scene: data/scenes/dem02.yaml
+settings:
+  step: 1.0e-5          # s
+  omega0_dt: 0.5        # the wall contact's stiffness, set so that the contact itself is resolvable
+  e_n: 0.9
 tolerances:
   refuse_above_travel: 0.2   # radii per step (framework/core/stability.hpp kMaxTravelPerStep)
 points:

@@ -5,11 +5,13 @@ requirement: >-
   A particle, and a column of 3 or 5, released touching on the floor, shall settle to the
   analytic static overlaps (each contact carrying the weight above it) within 1e-9 of them and
   then, over 1e6 steps, neither drift nor jitter.
-source: references.md section 4; statics of a column of identical spheres
-k_n: 5.0e5
-e_n: 0.5
-steps: 1000000
-fraction_of_collision_time: 0.02
+source: doc/physics.md section 4; statics of a column of identical spheres
+scene: data/scenes/dem02.yaml
+settings:
+  k_n: 5.0e5
+  e_n: 0.5
+  steps: 1000000
+  fraction_of_collision_time: 0.02
 tolerances:
   overlap_relative: 1.0e-9   # |overlap - k m g / k_n| / (k m g / k_n), every contact
   drift_m: 1.0e-12           # max - min of each centre height over the last tenth of the run

@@ -1,0 +1,203 @@
+// The case YAML every case shares: points from a list or from a sweep (the cartesian product,
+// labelled by a format), variants overriding shared settings and tolerances, and the key log:
+// a key nothing reads is an InputError naming the file and the key. Every case of the project is
+// audited (each point prepared without running) so that none leaves a key unread.
+#include "harness/case_config.hpp"
+#include "harness/registry.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+using namespace vdem;
+using namespace vdem::verification;
+
+namespace {
+
+std::string write_case(const std::string& name, const std::string& text) {
+  const auto dir = std::filesystem::temp_directory_path() / "vdem_test_case_config";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / (name + ".yaml")).string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+CaseConfig load(const std::string& name, const std::string& text) {
+  return CaseConfig::load_file("/data", write_case(name, text));
+}
+
+const char* kSweep = R"(name: T
+requirement: r
+source: s
+settings:
+  k_n: 1.0e5
+  sphere: {radius: 0.1, speed: 2.0}
+tolerances: {error: 1.0e-3}
+variants:
+  default: {integrator: velocity_verlet}
+  fine:
+    integrator: symplectic_euler
+    k_n: 2.0e5
+    tolerances: {error: 1.0e-4}
+sweep:
+  label: kn{k}.en{e:.1f}.{law}
+  k: [5e4, 5.0e5]
+  e: [0.5, 1]
+  law: [lsd]
+)";
+
+// A reader that reads what a case of kSweep would.
+void read_all(const CaseConfig& c) {
+  for (const std::string& v : c.variants()) {
+    (void)c.number(v, "k_n");
+    (void)c.positive(v, "sphere.radius");
+    (void)c.positive(v, "sphere.speed");
+    (void)c.integrator(v, "integrator");
+    (void)c.tolerance(v, "error");
+  }
+  for (const Point& p : c.points()) {
+    (void)p.value("k");
+    (void)p.value("e");
+    (void)p.option("law");
+  }
+}
+
+// The message of the InputError that f throws, or "" if it throws none.
+template <class F> std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+} // namespace
+
+TEST(CaseConfig, SweepIsTheCartesianProductFirstListOutermost) {
+  const CaseConfig c = load("sweep", kSweep);
+  const auto& pts = c.points();
+  ASSERT_EQ(pts.size(), 4u);
+  // {k} as written in the file, {e:.1f} formatted.
+  EXPECT_EQ(pts[0].label, "kn5e4.en0.5.lsd");
+  EXPECT_EQ(pts[1].label, "kn5e4.en1.0.lsd");
+  EXPECT_EQ(pts[2].label, "kn5.0e5.en0.5.lsd");
+  EXPECT_EQ(pts[3].label, "kn5.0e5.en1.0.lsd");
+  EXPECT_EQ(pts[2].value("k"), 5e5);
+  EXPECT_EQ(pts[3].value("e"), 1.0);
+  EXPECT_EQ(pts[0].option("law"), "lsd");
+}
+
+TEST(CaseConfig, VariantsOverrideSharedSettingsAndTolerances) {
+  const CaseConfig c = load("variants", kSweep);
+  EXPECT_EQ(c.variants(), (std::vector<std::string>{"default", "fine"}));
+  EXPECT_EQ(c.number("default", "k_n"), 1e5);
+  EXPECT_EQ(c.number("fine", "k_n"), 2e5);
+  EXPECT_EQ(c.tolerance("default", "error"), 1e-3);
+  EXPECT_EQ(c.tolerance("fine", "error"), 1e-4);
+  EXPECT_EQ(c.integrator("fine", "integrator"), IntegratorKind::SymplecticEuler);
+  EXPECT_TRUE(c.has("default", "sphere"));
+  EXPECT_FALSE(c.has("default", "sphere.mass"));
+  EXPECT_NE(error_of([&] { (void)c.number("default", "missing"); }).find("settings.missing"),
+            std::string::npos);
+}
+
+TEST(CaseConfig, EveryKeyReadPassesTheAudit) {
+  const CaseConfig c = load("all_read", kSweep);
+  read_all(c);
+  EXPECT_NO_THROW(c.require_all_read());
+}
+
+TEST(CaseConfig, AKeyNothingReadsIsAnInputErrorNamingFileAndKey) {
+  std::string text = kSweep;
+  text.replace(text.find("  k_n: 1.0e5\n"), 0, "  unused_limit: 3.0\n");
+  const CaseConfig c = load("unread", text);
+  read_all(c);
+  const std::string e = error_of([&] { c.require_all_read(); });
+  EXPECT_NE(e.find("unread.yaml:5: settings.unused_limit: never read by the case"),
+            std::string::npos)
+      << e;
+}
+
+TEST(CaseConfig, AnUnreadToleranceOrSweepListIsReported) {
+  std::string text = kSweep;
+  text.replace(text.find("tolerances: {error: 1.0e-3}"), 27,
+               "tolerances: {error: 1.0e-3, forgotten: 0.5}");
+  const CaseConfig c = load("unread_tolerance", text);
+  read_all(c);
+  EXPECT_NE(error_of([&] { c.require_all_read(); }).find("tolerances.forgotten"),
+            std::string::npos);
+
+  const CaseConfig d = load("unread_sweep", kSweep);
+  for (const std::string& v : d.variants()) {
+    (void)d.number(v, "k_n");
+    (void)d.positive(v, "sphere.radius");
+    (void)d.positive(v, "sphere.speed");
+    (void)d.integrator(v, "integrator");
+    (void)d.tolerance(v, "error");
+  }
+  for (const Point& p : d.points()) { // the law is never asked for
+    (void)p.value("k");
+    (void)p.value("e");
+  }
+  EXPECT_NE(error_of([&] { d.require_all_read(); }).find("sweep.law: never read"),
+            std::string::npos);
+}
+
+TEST(CaseConfig, ExplicitPointsAndTheirKeys) {
+  const CaseConfig c = load("points", R"(name: T
+requirement: r
+source: s
+points:
+  - {label: a, x: 1.5, law: hertz}
+  - {label: b, x: 2.5, law: lsd, extra: 1}
+)");
+  ASSERT_EQ(c.points().size(), 2u);
+  EXPECT_EQ(c.variants(), std::vector<std::string>{"default"});
+  for (const Point& p : c.points()) {
+    (void)p.value("x");
+    (void)p.option("law");
+  }
+  EXPECT_NE(error_of([&] { c.require_all_read(); }).find("points[1].extra: never read"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { (void)c.points()[0].value("y"); }).find("points[0].y: missing"),
+            std::string::npos);
+}
+
+TEST(CaseConfig, BadFilesAreInputErrors) {
+  const std::string head = "name: T\nrequirement: r\nsource: s\n";
+  EXPECT_NE(error_of([&] {
+              load("unknown_top", head + "points: [{label: a}]\nlimits: 1\n");
+            }).find("limits: unknown key"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] {
+              load("both", head + "points: [{label: a}]\nsweep: {label: x}\n");
+            }).find("either points"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] {
+              load("dup", head + "sweep: {label: same, k: [1, 2]}\n");
+            }).find("duplicate point label 'same'"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] {
+              load("badlabel", head + "sweep: {label: 'k{q}', k: [1, 2]}\n");
+            }).find("'{q}' names no swept key"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] {
+              load("negtol", head + "points: [{label: a}]\ntolerances: {x: -1}\n");
+            }).find("tolerances.x: must be > 0"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] {
+              load("firstvariant", head + "points: [{label: a}]\nvariants: {mfix: {}}\n");
+            }).find("the first variant must be 'default'"),
+            std::string::npos);
+}
+
+// Every case of the project, audited as `vdem ctest-script` audits them after each build: each
+// point of each variant prepared (without running), and then every key of its case.yaml read.
+TEST(CaseConfig, EveryCaseOfTheProjectReadsEveryKeyOfItsYaml) {
+  const Registry r = make_registry(VDEM_DATA_ROOT);
+  ASSERT_GE(r.cases().size(), 10u);
+  for (const auto& c : r.cases())
+    EXPECT_EQ(error_of([&] { audit_case(*c); }), "") << c->name();
+}

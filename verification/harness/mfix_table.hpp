@@ -1,0 +1,23 @@
+#pragma once
+// MFIX's post-processing tables (POST_HEIGHT.dat of DEM02, DEM03_AUTOTEST_POST_POS*.dat):
+// blocks, each headed by "NAME = value" lines (KN, DES_EN_INPUT, ...), then rows of numbers
+// under a line of column names. Lines that are neither (titles, column names) are skipped.
+#include <map>
+#include <string>
+#include <vector>
+
+namespace vdem::verification {
+
+struct MfixBlock {
+  std::map<std::string, double> header; // every NAME = value seen so far, this block's last
+  std::vector<std::vector<double>> rows;
+};
+
+// Throws InputError naming the file if it cannot be read or holds no block with rows.
+std::vector<MfixBlock> read_mfix_table(const std::string& path);
+
+// The block whose header has each given value (relative difference <= 1e-12); null if none.
+const MfixBlock* find_mfix_block(const std::vector<MfixBlock>& blocks,
+                                 const std::map<std::string, double>& header);
+
+} // namespace vdem::verification

@@ -10,8 +10,10 @@ add_executable(vdem_unit_tests
   test_harness_helpers.cpp
   test_integrators.cpp
   test_neighbor.cpp
+  test_probes.cpp
   test_registry.cpp
   test_scene_yaml.cpp
+  test_trajectory_csv.cpp
   test_vtk_output.cpp
   test_walls.cpp)
 target_link_libraries(vdem_unit_tests PRIVATE vdem::verification ParaViewVTK::IO GTest::gtest_main)

@@ -1,0 +1,93 @@
+// The trajectory CSV: its header, one row per particle per frame, and positions and velocities
+// written with 17 significant digits, so that reading them back gives the same doubles.
+#include "io/trajectory_csv.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace vdem;
+
+namespace {
+
+std::vector<std::string> lines_of(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> out;
+  for (std::string line; std::getline(in, line);)
+    out.push_back(line);
+  return out;
+}
+
+std::vector<std::string> fields(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream s(line);
+  for (std::string f; std::getline(s, f, ',');)
+    out.push_back(f);
+  return out;
+}
+
+std::string temp_file(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / "vdem_test_trajectory_csv";
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+} // namespace
+
+TEST(TrajectoryCsv, HeaderAndOneRowPerParticlePerFrame) {
+  const std::string path = temp_file("rows.csv");
+  Particles p;
+  p.add(Vec3(1, 2, 3), Vec3(4, 5, 6), 0.1, 1000, 0, 7);
+  p.add(Vec3(-1, -2, -3), Vec3(0, 0, 0), 0.1, 1000, 0, 9);
+  p.contacts[1] = 2;
+  {
+    TrajectoryCsvWriter w(path);
+    w.write(0.0, p);
+    w.write(0.5, p);
+  }
+  const auto lines = lines_of(path);
+  ASSERT_EQ(lines.size(), 1u + 2u * 2u);
+  EXPECT_EQ(lines[0], "time,id,x,y,z,vx,vy,vz,contacts");
+  EXPECT_EQ(lines[1], "0,7,1,2,3,4,5,6,0");
+  EXPECT_EQ(lines[2], "0,9,-1,-2,-3,0,0,0,2");
+  EXPECT_EQ(fields(lines[3])[0], "0.5");
+  EXPECT_EQ(fields(lines[4])[1], "9");
+}
+
+TEST(TrajectoryCsv, SeventeenDigitsRoundTrip) {
+  // Values whose shortest exact decimal form needs 17 digits (0.1 + 0.2 = 0.30000000000000004)
+  // or many more (1/3, pi * 1e-7): each must read back as the same double.
+  const std::string path = temp_file("round_trip.csv");
+  const double values[] = {0.1 + 0.2, 1.0 / 3.0,     -2.0 / 7.0, 3.141592653589793e-7,
+                           1e300,     -6.02214076e23};
+  Particles p;
+  p.add(Vec3(values[0], values[1], values[2]), Vec3(values[3], values[4], values[5]), 0.1, 1000, 0,
+        0);
+  {
+    TrajectoryCsvWriter w(path);
+    w.write(0.25, p);
+  }
+  const auto lines = lines_of(path);
+  ASSERT_EQ(lines.size(), 2u);
+  const auto f = fields(lines[1]);
+  ASSERT_EQ(f.size(), 9u);
+  for (int k = 0; k < 6; ++k)
+    EXPECT_EQ(std::strtod(f[2 + k].c_str(), nullptr), values[k]) << "column " << 2 + k;
+  // 0.30000000000000004 is the shortest form that gives back 0.1 + 0.2.
+  EXPECT_EQ(f[2], "0.30000000000000004");
+}
+
+TEST(TrajectoryCsv, UncreatableFileThrowsNamingIt) {
+  const std::string path = "/proc/vdem_no_such_dir/x.csv";
+  try {
+    TrajectoryCsvWriter w(path);
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos);
+  }
+}

@@ -27,7 +27,8 @@ struct ContactOutcome {
 };
 
 // Exact solution of m d'' + eta d' + k d = m g from d(0) = 0, d'(0) = v_in > 0: closed form
-// during contact, bisection to round-off for its end (references.md section 2).
+// during contact, bisection to round-off for its end (doc/physics.md section 2; the same
+// contact solution as the MFIX verification manual's DEM01 analytic solution).
 ContactOutcome exact_wall_contact(const WallContact& c, double v_in);
 
 struct BounceSeries {

@@ -1,6 +1,7 @@
 #pragma once
-// Normal impact of two bodies without gravity (references.md sections 2 and 5): closed forms for
-// the linear spring-dashpot, and Hertz's elastic impact.
+// Normal impact of two bodies without gravity (doc/physics.md sections 1 and 5): closed forms for
+// the linear spring-dashpot, and Hertz's elastic impact (Johnson, Contact Mechanics, 1985,
+// chapters 4 and 11; the 2.868 constant as Chung and Ooi 2011, Granular Matter 13:643, use it).
 #include <cmath>
 #include <numbers>
 

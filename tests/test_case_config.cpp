@@ -201,3 +201,25 @@ TEST(CaseConfig, EveryCaseOfTheProjectReadsEveryKeyOfItsYaml) {
   for (const auto& c : r.cases())
     EXPECT_EQ(error_of([&] { audit_case(*c); }), "") << c->name();
 }
+
+TEST(CaseConfig, AStudyBlockNeedsAStudyRun) {
+  // A case with a study: block that implements no study_run says so instead of studying zeros.
+  class NoStudy final : public ConfiguredCase {
+  public:
+    using ConfiguredCase::ConfiguredCase;
+    PointRun prepare(const Point& p, const std::string&) const override {
+      return [p] { return PointResult{p, {}, {}, {}}; };
+    }
+  };
+  const NoStudy c(load("study", R"(name: T
+requirement: r
+source: s
+points: [{label: a}]
+study: {point: a, max_fraction: 0.1, min_fraction: 0.01, count: 3, fit_below: 0.1,
+        expected_order: {velocity_verlet: 1.0}, order_tolerance: 0.3, why: w}
+)"));
+  ASSERT_TRUE(c.supports_study());
+  EXPECT_EQ(c.study_spec().count, 3);
+  EXPECT_THROW((void)c.study_run(c.points("default")[0], "velocity_verlet", 0.1), std::logic_error);
+  EXPECT_NO_THROW(audit_case(c)); // the study block was read (study_spec)
+}

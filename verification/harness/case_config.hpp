@@ -15,6 +15,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -101,6 +102,11 @@ public:
   std::vector<Point> points(const std::string&) const override { return c_.points(); }
   bool supports_study() const override { return c_.has_study(); }
   StudySpec study_spec() const override { return c_.study(); }
+  // A case whose YAML has a study: block overrides this.
+  StudyRun study_run(const Point&, const std::string&, double) const override {
+    throw std::logic_error(c_.file() + ": has a study: block, but " + c_.name() +
+                           " implements no study_run");
+  }
   void check_keys_read() const override { c_.require_all_read(); }
 
 protected:

@@ -1,5 +1,6 @@
 // The vdem command line: list and run verification cases, run scene files.
 #include "data_root.hpp"
+#include "harness/case_config.hpp"
 #include "harness/registry.hpp"
 #include "harness/runner.hpp"
 #include "harness/stability_map.hpp"
@@ -39,9 +40,12 @@ int list_cases(const Registry& reg, const std::string& data_root) {
 }
 
 // Writes a CTest script with one test per case, variant and point (and one per sweep), so that
-// the test list always follows the registry and its YAML files.
+// the test list always follows the registry and its YAML files. Every case is audited first (each
+// point prepared, every key of its YAML read), so a build whose cases leave a key unread fails.
 int write_ctest_script(const Registry& reg, const std::string& path, const std::string& exe,
                        const std::string& root) {
+  for (const auto& c : reg.cases())
+    audit_case(*c);
   std::ofstream out(path);
   if (!out) {
     fmt::print(stderr, "{}: cannot be created for writing\n", path);
@@ -342,6 +346,7 @@ int main(int argc, char** argv) {
         fmt::print(stderr, "vdem study: unknown case '{}' (see vdem list)\n", study_case);
         return kBadInput;
       }
+      audit_case(*sc);
       std::vector<std::string> integs = integrator_names();
       if (!expect_integrator.empty())
         integs = {expect_integrator};
@@ -353,8 +358,8 @@ int main(int argc, char** argv) {
       bool ok = true;
       for (const OrderVerdict& v : judge_orders(spec, r)) {
         ok = ok && v.passed;
-        fmt::print("{}: observed order {:.3f} (expected {} +- {}): {}\n", v.integrator,
-                   v.observed, v.expected ? fmt::format("{}", *v.expected) : "?", v.tolerance,
+        fmt::print("{}: observed order {:.3f} (expected {} +- {}): {}\n", v.integrator, v.observed,
+                   v.expected ? fmt::format("{}", *v.expected) : "?", v.tolerance,
                    v.passed ? "PASS" : "FAIL");
       }
       fmt::print("why: {}\nCSV written to {}\n", spec.why, csv_path);
@@ -365,6 +370,7 @@ int main(int argc, char** argv) {
       fmt::print(stderr, "vdem verify: unknown case '{}' (see vdem list)\n", case_name);
       return kBadInput;
     }
+    audit_case(*c); // every key of its YAML read, before anything runs
     if (!point.empty())
       opts.point = point;
     if (!csv.empty())
@@ -377,7 +383,7 @@ int main(int argc, char** argv) {
     if (sweep_only) {
       passed = !r.sweep_checks.empty();
       for (const Check& k : r.sweep_checks)
-        passed = passed && k.passed;
+        passed = passed && k.passed();
     }
     return passed ? 0 : kFail;
   } catch (const DataRootError& e) {

@@ -3,14 +3,19 @@ include(GoogleTest)
 
 add_executable(vdem_unit_tests
   test_analytic.cpp
+  test_case_config.cpp
+  test_checks.cpp
   test_contact_history.cpp
   test_contact_laws.cpp
   test_damping.cpp
   test_engine.cpp
+  test_harness_helpers.cpp
   test_integrators.cpp
   test_neighbor.cpp
+  test_probes.cpp
   test_registry.cpp
   test_scene_yaml.cpp
+  test_trajectory_csv.cpp
   test_stability.cpp
   test_vtk_output.cpp
   test_walls.cpp)

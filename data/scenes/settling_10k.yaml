@@ -1,4 +1,4 @@
-# The many-particle settling benchmark (../shared/bench-settling/README.md, copied into
+# The many-particle settling benchmark (its definition and LAMMPS inputs are copied into
 # bench/settling/): 10,000 spheres, d = 1 mm, rho = 2500 kg/m^3, at rest on a jittered lattice
 # inside walls x = 0, L and y = 0, L (L = 20 d) and a floor, open top, under gravity.
 # Frictionless linear spring-dashpot, k_n = 1000 N/m, e_n = 0.5, force may pull; dt = t_c/50 of a

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <regex>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -221,12 +223,19 @@ CaseConfig CaseConfig::load_file(const std::string& data_root, const std::string
   const YAML::Node root = load_yaml_file(path);
   const YamlReader r(path);
   r.allow_keys(root, "",
-               {"name", "requirement", "source", "scene", "settings", "tolerances", "points",
-                "sweep", "variants", "study"});
+               {"name", "requirement", "source", "shape", "scene", "settings", "tolerances",
+                "points", "sweep", "variants", "study"});
   // Read by the harness itself.
   c.name_ = r.text(r.child(root, "", "name"), "name");
   c.requirement_ = r.text(r.child(root, "", "requirement"), "requirement");
   c.source_ = r.text(r.child(root, "", "source"), "source");
+  // The build reads `shape` (which shared implementation runs a folder without C++); here it
+  // is only checked to be a name.
+  if (const YAML::Node s = root["shape"]) {
+    const std::string shape = r.text(s, "shape");
+    if (!std::regex_match(shape, std::regex("[a-z][a-z0-9_]*")))
+      r.fail("shape", "must be the name of a shared case folder (lower case, digits, _)", s);
+  }
 
   if (const YAML::Node s = root["scene"]) {
     c.scene_ = r.text(s, "scene");

@@ -1,5 +1,6 @@
 # Head-on collision of two identical spheres without gravity (Chung and Ooi 2011, test 1).
-# Read by impact/impact_case.cpp; tolerances are explained in README.md beside this file.
+# No C++ of its own: the shared impact shape (verification/cases/impact/) runs it. Tolerances
+# are explained in README.md beside this file.
 name: HEADON
 requirement: >-
   Two identical spheres meeting head-on without gravity shall separate with the restitution of
@@ -9,7 +10,9 @@ requirement: >-
 source: >-
   Chung and Ooi 2011 (Granular Matter 13:643), test 1; doc/physics.md sections 1 (linear
   spring-dashpot), 5 (Hertz) and 6 (published cases and tolerances)
+shape: impact
 settings:
+  partner: identical_sphere  # what the sphere strikes: identical_sphere or rigid_plane
   # Glass spheres, R = 10 mm, +-10 m/s (Chung and Ooi test 1).
   sphere: {radius: 0.01, density: 2800.0, youngs_modulus: 4.8e10, poisson_ratio: 0.2, speed: 10.0}
   lsd_stiffness: 1.0e7        # N/m, for the linear spring-dashpot points

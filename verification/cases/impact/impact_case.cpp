@@ -170,4 +170,16 @@ std::unique_ptr<Case> make_impact_case(CaseConfig config, ImpactPartner partner)
   return std::make_unique<Impact>(std::move(config), partner);
 }
 
+// The shape `impact`: a case folder of only case.yaml and README.md, whose settings.partner
+// says what the sphere strikes.
+std::unique_ptr<Case> make_case_shape_impact(CaseConfig config) {
+  const std::string partner = config.text("default", "partner");
+  if (partner == "identical_sphere")
+    return make_impact_case(std::move(config), ImpactPartner::IdenticalSphere);
+  if (partner == "rigid_plane")
+    return make_impact_case(std::move(config), ImpactPartner::RigidPlane);
+  throw InputError(config.file(), "settings.partner",
+                   fmt::format("must be identical_sphere or rigid_plane, got '{}'", partner));
+}
+
 } // namespace vdem::verification

@@ -1,6 +1,6 @@
 #pragma once
-// The shared machinery of the impact cases (HEADON, SPHERE_PLANE): each case folder holds its
-// case.yaml and a factory (make_case_<folder>) that names its partner.
+// The impact shape, shared by HEADON and SPHERE_PLANE: a case folder holding only its case.yaml
+// (`shape: impact`, settings.partner) and README; make_case_shape_impact builds it.
 #include "harness/case_config.hpp"
 
 #include <memory>
@@ -11,5 +11,6 @@ namespace vdem::verification {
 enum class ImpactPartner { IdenticalSphere, RigidPlane };
 
 std::unique_ptr<Case> make_impact_case(CaseConfig config, ImpactPartner partner);
+std::unique_ptr<Case> make_case_shape_impact(CaseConfig config);
 
 } // namespace vdem::verification

@@ -1,5 +1,6 @@
 # A sphere striking a rigid plane without gravity (Chung and Ooi 2011, test 2).
-# Read by impact/impact_case.cpp; tolerances are explained in README.md beside this file.
+# No C++ of its own: the shared impact shape (verification/cases/impact/) runs it. Tolerances
+# are explained in README.md beside this file.
 name: SPHERE_PLANE
 requirement: >-
   A sphere striking a rigid plane without gravity shall rebound with the restitution of its normal
@@ -8,7 +9,9 @@ requirement: >-
   spring-dashpot) within 0.1 %.
 source: >-
   Chung and Ooi 2011 (Granular Matter 13:643), test 2; doc/physics.md sections 1, 5 and 6
+shape: impact
 settings:
+  partner: rigid_plane  # what the sphere strikes: identical_sphere or rigid_plane
   # Aluminium alloy sphere, R = 0.1 m, 0.2 m/s onto a rigid plane (Chung and Ooi test 2).
   sphere: {radius: 0.1, density: 2699.0, youngs_modulus: 7.0e10, poisson_ratio: 0.3, speed: 0.2}
   lsd_stiffness: 1.0e8        # N/m, for the linear spring-dashpot points

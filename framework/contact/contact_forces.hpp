@@ -327,9 +327,12 @@ private:
   }
 
   // Brings the pair list up to date; after a rebuild, the wall candidates and both histories.
-  void refresh_lists(const Particles& p) {
+  [[gnu::always_inline]] void refresh_lists(const Particles& p) {
     if (!search_->update(p, threads_))
       return;
+    after_rebuild(p);
+  }
+  void after_rebuild(const Particles& p) {
     rebuild_wall_candidates(p, search_->skin());
     if constexpr (Model::has_state) {
       const HalfList& list = search_->pairs();

@@ -32,21 +32,28 @@ template <class Staged, class Evaluate>
 [[gnu::always_inline]] inline void staged_step(Staged& integ, Particles& p, double dt, int threads,
                                                Evaluate&& evaluate) {
   integ.prepare(p);
-  const bool rot = p.rotates();
+  // Rotation is a second block of the same stages; without it the loops are translation only.
+  if (!p.rotates()) {
+    for_each_index(p.size(), threads, [&](std::size_t i) {
+      integ.template pre_force<Block::Translation>(i, p.position[i], p.velocity[i],
+                                                   p.acceleration[i], dt);
+    });
+    evaluate();
+    for_each_index(p.size(), threads,
+                   [&](std::size_t i) { integ.post_force(p.velocity[i], p.acceleration[i], dt); });
+    return;
+  }
   for_each_index(p.size(), threads, [&](std::size_t i) {
     integ.template pre_force<Block::Translation>(i, p.position[i], p.velocity[i], p.acceleration[i],
                                                  dt);
-    if (rot) {
-      Vec3 no_orientation = Vec3::Zero();
-      integ.template pre_force<Block::Rotation>(i, no_orientation, p.angular_velocity[i],
-                                                p.angular_acceleration[i], dt);
-    }
+    Vec3 no_orientation = Vec3::Zero();
+    integ.template pre_force<Block::Rotation>(i, no_orientation, p.angular_velocity[i],
+                                              p.angular_acceleration[i], dt);
   });
   evaluate();
   for_each_index(p.size(), threads, [&](std::size_t i) {
     integ.post_force(p.velocity[i], p.acceleration[i], dt);
-    if (rot)
-      integ.post_force(p.angular_velocity[i], p.angular_acceleration[i], dt);
+    integ.post_force(p.angular_velocity[i], p.angular_acceleration[i], dt);
   });
 }
 

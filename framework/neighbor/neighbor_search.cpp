@@ -118,39 +118,16 @@ std::string neighbor_method_names() {
   return names;
 }
 
-bool AllPairsSearch::update(const Particles& p, int) {
-  build_half_list_all_pairs(p, 0.0, list_);
-  ++builds_;
-  return true;
+void AllPairsSearch::build(const Particles& p, HalfList& list) {
+  build_half_list_all_pairs(p, 0.0, list);
 }
 
-bool CellListSearch::update(const Particles& p, int) {
-  build_half_list(p, 0.0, grid_, list_);
-  ++builds_;
-  return true;
+void CellListSearch::build(const Particles& p, HalfList& list) {
+  build_half_list(p, 0.0, grid_, list);
 }
 
-bool VerletListSearch::update(const Particles& p, int threads) {
-  bool rebuild = builds_ == 0 || built_at_.size() != p.size();
-  if (!rebuild) {
-    double worst = 0.0; // largest squared displacement since the last build
-    const std::size_t n = p.size();
-    if (runs_parallel(n, threads)) {
-#pragma omp parallel for schedule(static) reduction(max : worst) num_threads(threads)
-      for (std::size_t i = 0; i < n; ++i)
-        worst = std::max(worst, (p.position[i] - built_at_[i]).squaredNorm());
-    } else {
-      for (std::size_t i = 0; i < n; ++i)
-        worst = std::max(worst, (p.position[i] - built_at_[i]).squaredNorm());
-    }
-    rebuild = worst > 0.25 * skin_ * skin_; // moved more than half the skin
-  }
-  if (!rebuild)
-    return false;
-  build_half_list(p, skin_, grid_, list_);
-  built_at_ = p.position;
-  ++builds_;
-  return true;
+void VerletListSearch::build(const Particles& p, HalfList& list) {
+  build_half_list(p, skin(), grid_, list);
 }
 
 std::unique_ptr<NeighborSearch> make_neighbor_search(NeighborMethod method, double skin) {

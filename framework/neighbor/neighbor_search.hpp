@@ -6,8 +6,10 @@
 //  - VerletList: cells with a skin, pairs within r_i + r_j + skin, rebuilt as soon as any
 //                particle has moved more than half the skin since the last build, so no contact
 //                is ever missed (two particles close by at most one skin between builds).
+#include "base/parallel.hpp"
 #include "base/particles.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -52,7 +54,9 @@ const char* to_string(NeighborMethod method);
 std::string neighbor_method_names(); // "none, all_pairs, cell_list, verlet_list"
 
 // A neighbour search, chosen once per run: the contact loop asks it once per force evaluation
-// to bring its list up to date (one virtual call per step), then walks the list itself.
+// to bring its list up to date, then walks the list itself. Whether to rebuild is decided
+// inline (a search with a skin rebuilds once any particle has moved more than half of it; one
+// without rebuilds at every step); only a rebuild is a virtual call.
 class NeighborSearch {
 public:
   virtual ~NeighborSearch() = default;
@@ -60,46 +64,78 @@ public:
   const char* name() const { return to_string(method()); }
   // Brings the list up to date for these positions; true when it was rebuilt. Loops over the
   // particles run on `threads` threads.
-  virtual bool update(const Particles& p, int threads) = 0;
+  bool update(const Particles& p, int threads) {
+    if (skin_ > 0.0 && builds_ > 0 && built_at_.size() == p.size() &&
+        !moved_past_half_skin(p, threads))
+      return false;
+    build(p, list_);
+    if (skin_ > 0.0)
+      built_at_ = p.position;
+    ++builds_;
+    return true;
+  }
   // Pairs may come within this distance of touching before the list is rebuilt, m.
-  virtual double skin() const { return 0.0; }
+  double skin() const { return skin_; }
   const HalfList& pairs() const { return list_; }
   long builds() const { return builds_; }
 
 protected:
+  explicit NeighborSearch(double skin) : skin_(skin) {}
+  // The list of pairs closer than r_i + r_j + skin at these positions.
+  virtual void build(const Particles& p, HalfList& list) = 0;
+
+private:
+  bool moved_past_half_skin(const Particles& p, int threads) const {
+    double worst = 0.0; // largest squared displacement since the last build
+    const std::size_t n = p.size();
+    if (runs_parallel(n, threads)) {
+#pragma omp parallel for schedule(static) reduction(max : worst) num_threads(threads)
+      for (std::size_t i = 0; i < n; ++i)
+        worst = std::max(worst, (p.position[i] - built_at_[i]).squaredNorm());
+    } else {
+      for (std::size_t i = 0; i < n; ++i)
+        worst = std::max(worst, (p.position[i] - built_at_[i]).squaredNorm());
+    }
+    return worst > 0.25 * skin_ * skin_;
+  }
+
+  double skin_;
   HalfList list_;
+  std::vector<Vec3> built_at_;
   long builds_ = 0;
 };
 
 // Every pair, rebuilt every step: the reference, for tiny N.
 class AllPairsSearch final : public NeighborSearch {
 public:
+  AllPairsSearch() : NeighborSearch(0.0) {}
   NeighborMethod method() const override { return NeighborMethod::AllPairs; }
-  bool update(const Particles& p, int threads) override;
+
+private:
+  void build(const Particles& p, HalfList& list) override;
 };
 
 // Linked cells, rebuilt every step without a skin.
 class CellListSearch final : public NeighborSearch {
 public:
+  CellListSearch() : NeighborSearch(0.0) {}
   NeighborMethod method() const override { return NeighborMethod::CellList; }
-  bool update(const Particles& p, int threads) override;
 
 private:
+  void build(const Particles& p, HalfList& list) override;
   CellGrid grid_;
 };
 
-// Cells with a skin, rebuilt as soon as any particle has moved more than half the skin.
+// Cells with a skin, rebuilt as soon as any particle has moved more than half the skin (so no
+// contact is missed: two particles close by at most one skin between builds).
 class VerletListSearch final : public NeighborSearch {
 public:
-  explicit VerletListSearch(double skin) : skin_(skin) {}
+  explicit VerletListSearch(double skin) : NeighborSearch(skin) {}
   NeighborMethod method() const override { return NeighborMethod::VerletList; }
-  bool update(const Particles& p, int threads) override;
-  double skin() const override { return skin_; }
 
 private:
-  double skin_;
+  void build(const Particles& p, HalfList& list) override;
   CellGrid grid_;
-  std::vector<Vec3> built_at_;
 };
 
 // The search for a method (null for None: no pair contacts); skin is the Verlet list's.

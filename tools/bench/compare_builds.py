@@ -6,8 +6,8 @@
 For a change that must not make anything slower (doc/performance.md's figures), build the
 commit before it in another folder (git worktree add ../base HEAD~1; cmake --preset default
 there; cmake --build build --target vdem vdem_bench_step) and pass its build folder. Each round
-runs the same benchmark of both builds back to back, pinned to one core, so the machine's drift
-affects both alike; the table gives each build's median and the ratio after / before.
+runs the same benchmark of both builds back to back (which goes first alternates), pinned to
+one core, so the machine's drift affects both alike; the table gives each build's median and the ratio after / before.
 """
 import argparse
 import json
@@ -72,7 +72,10 @@ def main():
     times = {"before": {}, "after": {}}
     scene = None if a.no_settling else settling_scene()
     for r in range(a.rounds):
-        for label, build in (("before", a.before), ("after", a.after)):
+        order = [("before", a.before), ("after", a.after)]
+        if r % 2:  # alternate which build runs first, so neither gains from going first
+            order.reverse()
+        for label, build in order:
             figures = bench_step(build, a.core)
             if not a.no_settling:
                 for t in (1, 2):

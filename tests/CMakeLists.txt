@@ -9,6 +9,7 @@ add_executable(vdem_unit_tests
   test_contact_laws.cpp
   test_damping.cpp
   test_engine.cpp
+  test_gravity_and_walls.cpp
   test_harness_helpers.cpp
   test_integrators.cpp
   test_neighbor.cpp
@@ -39,7 +40,8 @@ set(bad_scenes
   outside_box "particles\\[0\\]\\.position: centre is outside the walls"
   syntax_error ":[0-9]+: \\(syntax\\)"
   fast_impact "time_step: fast impact: a particle can move 1.5[0-9]* radii in one step"
-  unstable_step "time_step: unstable step: .*limit 1.93.*must be below")
+  unstable_step "time_step: unstable step: .*limit 1.93.*must be below"
+  coincident_particles "particles\\[1\\]\\.position: has the same centre as particles\\[0\\]")
 while(bad_scenes)
   list(POP_FRONT bad_scenes name regex)
   add_test(NAME cli.bad_scene.${name}

@@ -423,7 +423,9 @@ private:
       }
       const double dist = std::sqrt(dist2);
       ContactGeometry g;
-      g.normal = d / dist;
+      // Two centres that meet have no normal: any unit vector keeps the force finite (the
+      // scene reader refuses such a start; in a run, the health checks then speak).
+      g.normal = dist > 0.0 ? Vec3(d / dist) : Vec3::UnitZ();
       g.overlap = frozen_ ? acting_overlap(reach - dist) : reach - dist;
       g.relative_velocity = vi - p.velocity[j];
       g.lever_i = ri - 0.5 * g.overlap;

@@ -7,11 +7,13 @@
 #include <fmt/ranges.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 namespace vdem {
 
@@ -330,6 +332,25 @@ Scene read_scene(const YamlReader& r, const YAML::Node& root) {
 
 void validate_scene(const Scene& s) {
   const YamlReader r(s.source);
+  // Two particles with the same centre have no contact normal: refuse, naming both.
+  {
+    std::vector<std::size_t> order(s.particles.size());
+    for (std::size_t i = 0; i < order.size(); ++i)
+      order[i] = i;
+    const auto key = [&](std::size_t i) {
+      const Vec3& x = s.particles[i].position;
+      return std::tuple(x.x(), x.y(), x.z());
+    };
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return key(a) < key(b) || (key(a) == key(b) && a < b);
+    });
+    for (std::size_t k = 1; k < order.size(); ++k)
+      if (key(order[k]) == key(order[k - 1]))
+        r.fail(fmt::format("particles[{}].position", std::max(order[k], order[k - 1])),
+               fmt::format("has the same centre as particles[{}]: two particles cannot start "
+                           "at one point",
+                           std::min(order[k], order[k - 1])));
+  }
   for (std::size_t i = 0; i < s.particles.size(); ++i) {
     const ParticleSpec& p = s.particles[i];
     for (const PlaneWall& w : s.walls) {

@@ -2,8 +2,11 @@
 
 #include "scene/contact_models.hpp"
 
+#include <Eigen/QR>
+
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <type_traits>
 
@@ -54,10 +57,63 @@ int resolve_threads(const Scene& scene) {
 #endif
 }
 
+FallBound::FallBound(const Scene& scene) {
+  g_ = scene.gravity.norm();
+  if (!(g_ > 0.0))
+    return;
+  down_ = scene.gravity / g_;
+  // Primal: maximise down . x subject to n_k . x >= n_k . p_k + r. Dual: minimise
+  // -sum y_k (n_k . p_k + r) subject to sum y_k n_k = -down, y >= 0; its optimum is at a basic
+  // solution, with at most three walls. No feasible y: the drop is unbounded.
+  const std::vector<PlaneWall>& w = scene.walls;
+  const std::size_t nw = w.size();
+  const auto consider = [&](std::initializer_list<std::size_t> set) {
+    Eigen::Matrix3Xd n(3, static_cast<Eigen::Index>(set.size()));
+    Eigen::Index c = 0;
+    for (std::size_t k : set)
+      n.col(c++) = w[k].normal;
+    const Eigen::VectorXd y = n.colPivHouseholderQr().solve(-down_);
+    if ((n * y + down_).norm() > 1e-9 || (y.array() < -1e-12).any())
+      return; // these walls cannot balance gravity
+    Basis b{0.0, 0.0};
+    c = 0;
+    for (std::size_t k : set) {
+      b.offset -= y[c] * w[k].normal.dot(w[k].point);
+      b.per_radius -= y[c++];
+    }
+    bases_.push_back(b);
+  };
+  for (std::size_t a = 0; a < nw; ++a) {
+    consider({a});
+    for (std::size_t b = a + 1; b < nw; ++b) {
+      consider({a, b});
+      for (std::size_t c = b + 1; c < nw; ++c)
+        consider({a, b, c});
+    }
+  }
+}
+
+double FallBound::drop(const Vec3& x0, double r) const {
+  if (g_ == 0.0)
+    return 0.0;
+  double lowest = std::numeric_limits<double>::infinity(); // of down . x
+  for (const Basis& b : bases_)
+    lowest = std::min(lowest, b.offset + b.per_radius * r);
+  return std::isinf(lowest) ? lowest : std::max(0.0, lowest - down_.dot(x0));
+}
+
+double max_drop(const Scene& scene, const Vec3& x0, double r) {
+  return FallBound(scene).drop(x0, r);
+}
+
+double reachable_speed(const Scene& scene, const FallBound& fall, const ParticleSpec& ps) {
+  const double drop = fall.drop(ps.position, ps.radius);
+  const double h = std::isfinite(drop) ? drop : 0.0;
+  return std::sqrt(ps.velocity.squaredNorm() + 2.0 * scene.gravity.norm() * h);
+}
+
 double reachable_speed(const Scene& scene, const ParticleSpec& ps) {
-  const PlaneWall* floor = floor_wall(scene);
-  const double fall = floor ? std::max(0.0, floor->signed_distance(ps.position) - ps.radius) : 0.0;
-  return std::sqrt(ps.velocity.squaredNorm() + 2.0 * scene.gravity.norm() * fall);
+  return reachable_speed(scene, FallBound(scene), ps);
 }
 
 CollisionTimes collision_times(const Scene& scene) {
@@ -67,17 +123,20 @@ CollisionTimes collision_times(const Scene& scene) {
   if (p.size() == 0)
     return t;
   const bool walls = !scene.walls.empty(), pairs = scene_has_pair_contacts(scene);
+  const FallBound fall(scene);
+  std::vector<double> speed;
   double fastest = 0.0; // any two particles can meet at the sum of their speeds
-  for (const ParticleSpec& ps : scene.particles)
-    fastest = std::max(fastest, reachable_speed(scene, ps));
+  for (const ParticleSpec& ps : scene.particles) {
+    speed.push_back(reachable_speed(scene, fall, ps));
+    fastest = std::max(fastest, speed.back());
+  }
   with_contact_models(scene, [&](const auto& models) {
     for (std::size_t i = 0; i < p.size(); ++i) {
       const PairProperties wall{p.mass[i], p.radius[i], p.material[i], 0};
       const PairProperties self{0.5 * p.mass[i], 0.5 * p.radius[i], p.material[i], p.material[i]};
       if (walls)
         t.particle_wall_natural =
-            std::min(t.particle_wall_natural,
-                     models.wall.collision_time(wall, reachable_speed(scene, scene.particles[i])));
+            std::min(t.particle_wall_natural, models.wall.collision_time(wall, speed[i]));
       if (pairs)
         t.particle_particle_natural =
             std::min(t.particle_particle_natural, models.pair.collision_time(self, 2.0 * fastest));

@@ -17,8 +17,35 @@ double resolve_skin(const Scene& scene);
 // The scene's thread count, or OpenMP's default where it gives none.
 int resolve_threads(const Scene& scene);
 
+// How far a particle of radius r starting at x0 can drop along gravity while its centre stays
+// inside the walls (each plane keeps the centre at least r on its inner side), m: the largest
+// g_hat . (x - x0) over that region. It is a linear programme, solved once per scene through its
+// dual: the combinations of at most three wall normals that balance gravity (y >= 0,
+// sum y_k n_k = -g_hat), each giving a bound linear in r. 0 without gravity; +infinity where the
+// walls do not stop the fall (an inclined plane, gravity tilted over a floor, a chute), since
+// the potential energy there is unbounded. Any wall orientation and gravity direction.
+class FallBound {
+public:
+  explicit FallBound(const Scene& scene);
+  double drop(const Vec3& x0, double r) const;
+  bool bounded() const { return !bases_.empty() || g_ == 0.0; }
+
+private:
+  struct Basis {
+    double offset;     // -sum y_k (n_k . p_k), m
+    double per_radius; // -sum y_k
+  };
+  std::vector<Basis> bases_;
+  Vec3 down_ = Vec3::Zero();
+  double g_ = 0.0;
+};
+double max_drop(const Scene& scene, const Vec3& x0, double r);
+
 // The fastest a particle can be moving when it meets a wall: its initial speed plus what it
-// gains falling to the floor, sqrt(v0^2 + 2 g h), m/s.
+// gains dropping as far as the walls allow, sqrt(v0^2 + 2 g h), m/s. Where the drop is
+// unbounded no speed bound exists before the run; the initial speed is returned, and the run's
+// own travel check stops a particle that becomes too fast for the step.
+double reachable_speed(const Scene& scene, const FallBound& fall, const ParticleSpec& particle);
 double reachable_speed(const Scene& scene, const ParticleSpec& particle);
 
 struct CollisionTimes {

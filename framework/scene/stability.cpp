@@ -117,15 +117,19 @@ StepAssessment assess_time_step(const Scene& s) {
       a.max_stable_dt = limit / f.omega0;
     }
   };
+  const FallBound fall(s);
+  std::vector<double> speed;
   double fastest = 0.0;
-  for (const ParticleSpec& ps : s.particles)
-    fastest = std::max(fastest, reachable_speed(s, ps));
+  for (const ParticleSpec& ps : s.particles) {
+    speed.push_back(reachable_speed(s, fall, ps));
+    fastest = std::max(fastest, speed.back());
+  }
   const bool walls = !s.walls.empty(), pairs = scene_has_pair_contacts(s);
   with_contact_models(s, [&](const auto& models) {
     for (std::size_t i = 0; i < p.size(); ++i) {
       if (walls)
-        consider(models.wall.linear_frequency({p.mass[i], p.radius[i], p.material[i], 0},
-                                              reachable_speed(s, s.particles[i])));
+        consider(
+            models.wall.linear_frequency({p.mass[i], p.radius[i], p.material[i], 0}, speed[i]));
       if (pairs)
         consider(models.pair.linear_frequency(
             {0.5 * p.mass[i], 0.5 * p.radius[i], p.material[i], p.material[i]}, 2.0 * fastest));
@@ -144,9 +148,10 @@ std::string StepAssessment::describe(const Scene& s) const {
 
 double max_travel_per_step(const Scene& s) {
   const double dt = resolve_time_step(s);
+  const FallBound fall(s);
   double worst = 0.0;
   for (const ParticleSpec& ps : s.particles)
-    worst = std::max(worst, reachable_speed(s, ps) * dt / ps.radius);
+    worst = std::max(worst, reachable_speed(s, fall, ps) * dt / ps.radius);
   return worst;
 }
 

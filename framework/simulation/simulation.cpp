@@ -25,25 +25,26 @@ std::unique_ptr<ForceField> make_force_field(const Scene& scene, double dt) {
 }
 
 // Twice the energy available to a healthy run: the initial kinetic energy, the energy stored
-// in contacts that start compressed, and the potential energy released by falling to the
-// lowest floor. Contacts only dissipate or store energy, so a physical run stays below the
-// available energy itself; an integrator's own energy drift (MFIX's Adams-Bashforth gains about
-// 7 % over 1000 elastic bounces at MFIX's step, STAB_ELASTIC) is what the verification cases
-// measure, not what this check is for. An instability grows geometrically, so doubling the
-// bound delays its detection by only log 2 / log(rho) steps, while no physical run can reach
-// it. Without a floor under gravity the bound is not finite and the check is off.
+// in contacts that start compressed, and the potential energy released by dropping as far as
+// the walls allow (max_drop, for any wall orientation and gravity direction). Contacts only
+// dissipate or store energy, so a physical run stays below the available energy itself; an
+// integrator's own energy drift (MFIX's Adams-Bashforth gains about 7 % over 1000 elastic
+// bounces at MFIX's step, STAB_ELASTIC) is what the verification cases measure, not what this
+// check is for. An instability grows geometrically, so doubling the bound delays its detection
+// by only log 2 / log(rho) steps, while no physical run can reach it. Where the walls do not
+// stop a fall (an inclined plane, tilted gravity, a chute) no bound exists and the check is
+// off; the other checks (non-finite state, travel per step, a centre through a wall) remain.
 double kinetic_energy_bound(const Scene& scene, const Particles& p, const ForceField& forces) {
   const double inf = std::numeric_limits<double>::infinity();
   double energy = forces.normal_contact_energy(p);
-  for (std::size_t i = 0; i < p.size(); ++i)
-    energy += 0.5 * p.mass[i] * p.velocity[i].squaredNorm();
   const double g = scene.gravity.norm();
-  if (g > 0.0) {
-    const PlaneWall* floor = floor_wall(scene);
-    if (!floor)
+  const FallBound fall(scene);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    energy += 0.5 * p.mass[i] * p.velocity[i].squaredNorm();
+    const double drop = fall.drop(p.position[i], p.radius[i]);
+    if (std::isinf(drop))
       return inf;
-    for (std::size_t i = 0; i < p.size(); ++i)
-      energy += p.mass[i] * g * std::max(0.0, floor->signed_distance(p.position[i]));
+    energy += p.mass[i] * g * drop;
   }
   return energy > 0.0 ? 2.0 * energy : inf;
 }

@@ -228,7 +228,7 @@ TEST(ElasticGas, EnergyBoundedInABox) {
 }
 
 TEST(ParallelForces, TwoThreadsEqualOneToRoundOff) {
-  // Enough particles for the threaded loops (core/parallel.hpp), settling under gravity.
+  // Enough particles for the threaded loops (base/parallel.hpp), settling under gravity.
   Scene s = gas_scene(NeighborMethod::VerletList, true);
   const Particles many = random_packing(6000, 0.2e-3, 0.3e-3, 0.01, 0.2, 11);
   ASSERT_GE(many.size(), kParallelMinParticles);

@@ -1,6 +1,6 @@
 #pragma once
 // The stability map: for each integrator, runs over a grid of (omega0 dt, e_n) classified stable
-// or unstable, beside the limit curve of framework/core/stability.hpp. Written as CSV. The
+// or unstable, beside the limit curve of framework/scene/stability.hpp. Written as CSV. The
 // entry point of the verification library; implemented in cases/stability/stability_map.cpp.
 #include <string>
 

@@ -14,7 +14,7 @@ settings:
   omega0_dt: 0.5        # the wall contact's stiffness, set so that the contact itself is resolvable
   e_n: 0.9
 tolerances:
-  refuse_above_travel: 0.2   # radii per step (framework/core/stability.hpp kMaxTravelPerStep)
+  refuse_above_travel: 0.2   # radii per step (framework/scene/stability.hpp kMaxTravelPerStep)
 points:
   - {label: travel0.05, travel_per_step: 0.05}
   - {label: travel0.15, travel_per_step: 0.15}

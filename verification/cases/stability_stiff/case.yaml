@@ -6,7 +6,7 @@ requirement: >-
   limit of omega0 dt, a run below the limit shall stay bounded (no apex above the release
   height), and a run above it shall be refused before it starts by a message naming the limit
   and the step needed, and, when run anyway, stop with an instability error.
-source: doc/physics.md section 4; framework/core/stability.cpp for the limits
+source: doc/physics.md section 4; framework/scene/stability.cpp for the limits
 scene: data/scenes/dem02.yaml
 settings:
   e_n: 0.9

@@ -9,6 +9,7 @@ add_executable(vdem_unit_tests
   test_contact_laws.cpp
   test_damping.cpp
   test_engine.cpp
+  test_event_clamp.cpp
   test_gravity_and_walls.cpp
   test_harness_helpers.cpp
   test_integrators.cpp

@@ -246,11 +246,10 @@ private:
     return Model::continues_below_zero ? delta : std::max(delta, 0.0);
   }
 
-  // The contact of particle i with wall w at overlap delta: its geometry, through the model.
-  // The contact point is taken in the middle of the overlap, r - delta/2 from the centre.
-  ContactResult wall_result(const Particles& p, std::size_t i, std::size_t w, double delta,
-                            std::size_t entry) {
-    const Plane& pl = planes_[w];
+  // The geometry of particle i against wall w at overlap delta. The contact point is taken in
+  // the middle of the overlap, r - delta/2 from the centre.
+  static ContactGeometry wall_geometry(const Particles& p, std::size_t i, const Plane& pl,
+                                       double delta) {
     ContactGeometry g;
     g.normal = pl.normal;
     g.overlap = delta;
@@ -259,9 +258,47 @@ private:
     if (rotating(p))
       g.relative_velocity += p.angular_velocity[i].cross(-g.lever_i * g.normal);
     g.pair = wall_pair(p, i);
+    return g;
+  }
+  // The geometry of the pair (i, j) with centre offset d = x_i - x_j at distance dist.
+  static ContactGeometry pair_geometry(const Particles& p, std::size_t i, std::size_t j,
+                                       const Vec3& d, double dist, double delta) {
+    ContactGeometry g;
+    // Two centres that meet have no normal: any unit vector keeps the force finite (the
+    // scene reader refuses such a start; in a run, the health checks then speak).
+    g.normal = dist > 0.0 ? Vec3(d / dist) : Vec3::UnitZ();
+    g.overlap = delta;
+    g.relative_velocity = p.velocity[i] - p.velocity[j];
+    g.lever_i = p.radius[i] - 0.5 * delta;
+    g.lever_j = p.radius[j] - 0.5 * delta;
+    if (rotating(p))
+      g.relative_velocity += p.angular_velocity[i].cross(-g.lever_i * g.normal) -
+                             p.angular_velocity[j].cross(g.lever_j * g.normal);
+    g.pair = particle_pair(p, i, j);
+    return g;
+  }
+
+  // A frozen contact's state (touching()): not touching, touching with its normal force
+  // acting, or touching with a clamped law's force held at zero. Between events each acts
+  // smoothly: the second with its force unclamped and continued, the third with none.
+  static constexpr std::uint8_t kApart = 0, kActs = 1, kClamped = 2;
+
+  // The contact's result through the model: while frozen, continued as its frozen state says.
+  ContactResult result(const Model& model, const ContactGeometry& g, State& state,
+                       std::uint8_t frozen_state) const {
+    if (!frozen_)
+      return model.template evaluate<false>(g, state, dt_);
+    if (frozen_state == kClamped)
+      return {};
+    return model.template evaluate<false, true>(g, state, dt_);
+  }
+
+  ContactResult wall_result(const Particles& p, std::size_t i, std::size_t w, double delta,
+                            std::size_t entry) {
+    const ContactGeometry g = wall_geometry(p, i, planes_[w], delta);
     State scratch{};
     State& state = history_of(wall_history_, entry, scratch);
-    return wall_model_.template evaluate<false>(g, state, dt_);
+    return result(wall_model_, g, state, frozen_ ? wall_active_[entry] : kActs);
   }
   void apply_wall(Particles& p, std::size_t i, std::size_t w, double delta, std::size_t entry) {
     const ContactResult c = wall_result(p, i, w, delta, entry);
@@ -353,26 +390,40 @@ private:
     std::uint32_t particle, wall;
   };
 
-  // Which wall contacts (by entry) and pair-list entries touch at this state.
+  // The state of each wall contact (by entry) and pair-list entry at this state: kApart,
+  // kActs or kClamped.
+  std::uint8_t wall_state(const Particles& p, std::size_t i, std::size_t w) const {
+    const double delta = overlap(planes_[w], p.position[i], p.radius[i]);
+    if (!(delta > 0.0))
+      return kApart;
+    return wall_model_.normal_acts(wall_geometry(p, i, planes_[w], delta)) ? kActs : kClamped;
+  }
   [[gnu::always_inline]] void touching(const Particles& p, std::vector<std::uint8_t>& walls,
                                        std::vector<std::uint8_t>& pairs) const {
     walls.clear();
     pairs.clear();
     if (search_) {
       for (const WallCandidate& c : wall_candidates_)
-        walls.push_back(overlap(planes_[c.wall], p.position[c.particle], p.radius[c.particle]) >
-                        0.0);
+        walls.push_back(wall_state(p, c.particle, c.wall));
       const HalfList& list = search_->pairs();
       for (std::size_t i = 0; i + 1 < list.offsets.size(); ++i)
         for (std::uint32_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
           const std::uint32_t j = list.neighbors[k];
+          const Vec3 d = p.position[i] - p.position[j];
           const double reach = p.radius[i] + p.radius[j];
-          pairs.push_back((p.position[i] - p.position[j]).squaredNorm() < reach * reach);
+          if (!(d.squaredNorm() < reach * reach)) {
+            pairs.push_back(kApart);
+            continue;
+          }
+          const double dist = d.norm();
+          pairs.push_back(pair_model_.normal_acts(pair_geometry(p, i, j, d, dist, reach - dist))
+                              ? kActs
+                              : kClamped);
         }
     } else {
       for (std::size_t i = 0; i < p.size(); ++i)
-        for (const Plane& w : planes_)
-          walls.push_back(overlap(w, p.position[i], p.radius[i]) > 0.0);
+        for (std::size_t w = 0; w < planes_.size(); ++w)
+          walls.push_back(wall_state(p, i, w));
     }
   }
 
@@ -409,7 +460,7 @@ private:
   // Inlined: a call per row costs as much as a short row's work.
   [[gnu::always_inline]] void pair_row(Particles& p, std::size_t i, const HalfList& list,
                                        std::size_t direct_end, std::vector<Ghost>* ghosts) {
-    const Vec3 xi = p.position[i], vi = p.velocity[i];
+    const Vec3 xi = p.position[i];
     const double ri = p.radius[i];
     const bool rot = rotating(p);
     for (std::uint32_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
@@ -422,21 +473,11 @@ private:
         continue;
       }
       const double dist = std::sqrt(dist2);
-      ContactGeometry g;
-      // Two centres that meet have no normal: any unit vector keeps the force finite (the
-      // scene reader refuses such a start; in a run, the health checks then speak).
-      g.normal = dist > 0.0 ? Vec3(d / dist) : Vec3::UnitZ();
-      g.overlap = frozen_ ? acting_overlap(reach - dist) : reach - dist;
-      g.relative_velocity = vi - p.velocity[j];
-      g.lever_i = ri - 0.5 * g.overlap;
-      g.lever_j = p.radius[j] - 0.5 * g.overlap;
-      if (rot)
-        g.relative_velocity += p.angular_velocity[i].cross(-g.lever_i * g.normal) -
-                               p.angular_velocity[j].cross(g.lever_j * g.normal);
-      g.pair = particle_pair(p, i, j);
+      const ContactGeometry g =
+          pair_geometry(p, i, j, d, dist, frozen_ ? acting_overlap(reach - dist) : reach - dist);
       State scratch{};
       State& state = history_of(pair_history_, k, scratch);
-      const ContactResult c = pair_model_.template evaluate<false>(g, state, dt_);
+      const ContactResult c = result(pair_model_, g, state, frozen_ ? pair_active_[k] : kActs);
       p.force[i] += c.force;
       ++p.contacts[i];
       if (rot)

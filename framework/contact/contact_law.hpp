@@ -59,6 +59,10 @@ concept NormalContactLaw = requires(const L& law, double overlap, double rate,
                                     const PairProperties& pp, double impact_speed) {
   // Normal force magnitude, positive = repulsive, for overlap > 0.
   { law.normal_force(overlap, rate, pp) } -> std::convertible_to<double>;
+  // The same before any clamp at zero, and whether the law clamps: where a clamped force
+  // reaches zero inside a contact its slope jumps, an event that event_rk4 locates.
+  { law.unclamped_force(overlap, rate, pp) } -> std::convertible_to<double>;
+  { law.clamps() } -> std::convertible_to<bool>;
   // Energy held by the spring at this overlap, J.
   { law.stored_energy(overlap, pp) } -> std::convertible_to<double>;
   // Dashpot power at this overlap and rate, W.
@@ -125,11 +129,20 @@ struct ContactModel {
 
   // The contact's force, torques and (with kEnergies) energies; a law with history advances
   // `state` over the step dt. The contact loops ask for no energies, so they cost nothing there.
-  template <bool kEnergies = true>
+  // Whether the normal force acts at this state: always, unless the law clamps it and its
+  // expression is not positive (the contact still touches, with zero force).
+  bool normal_acts(const ContactGeometry& g) const {
+    return !normal.clamps() || normal.unclamped_force(g.overlap, g.normal_rate(), g.pair) > 0.0;
+  }
+
+  // kContinued: the normal force without its clamp, continued smoothly, as a frozen contact
+  // that acts (normal_acts) uses it between the events that event_rk4 locates.
+  template <bool kEnergies = true, bool kContinued = false>
   ContactResult evaluate(const ContactGeometry& g, State& state, double dt) const {
     ContactResult out;
     const double rate = g.normal_rate();
-    const double fn = normal.normal_force(g.overlap, rate, g.pair);
+    const double fn = kContinued ? normal.unclamped_force(g.overlap, rate, g.pair)
+                                 : normal.normal_force(g.overlap, rate, g.pair);
     out.force = fn * g.normal;
     if constexpr (kEnergies) {
       out.stored_energy = normal.stored_energy(g.overlap, g.pair);

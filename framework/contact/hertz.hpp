@@ -41,10 +41,14 @@ struct Hertz {
 
   // The NormalLaw interface (contact/contact_law.hpp).
   double normal_force(double delta, double rate, const PairProperties& pp) const {
-    const double sn = 2.0 * estar_of(pp) * std::sqrt(pp.r_eff * delta);
-    const double f = (2.0 / 3.0) * sn * delta + damping_factor * std::sqrt(sn * pp.m_eff) * rate;
+    const double f = unclamped_force(delta, rate, pp);
     return end == EndOfContact::Clamp ? std::max(f, 0.0) : f;
   }
+  double unclamped_force(double delta, double rate, const PairProperties& pp) const {
+    const double sn = 2.0 * estar_of(pp) * std::sqrt(pp.r_eff * delta);
+    return (2.0 / 3.0) * sn * delta + damping_factor * std::sqrt(sn * pp.m_eff) * rate;
+  }
+  bool clamps() const { return end == EndOfContact::Clamp; }
   double elastic_force(double delta, const PairProperties& pp) const {
     return 4.0 / 3.0 * estar_of(pp) * std::sqrt(pp.r_eff) * delta * std::sqrt(delta);
   }

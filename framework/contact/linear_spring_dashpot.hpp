@@ -48,6 +48,10 @@ struct LinearSpringDashpot {
   double normal_force(double delta, double rate, const PairProperties& pp) const {
     return force(delta, rate, pp.m_eff);
   }
+  double unclamped_force(double delta, double rate, const PairProperties& pp) const {
+    return k_n * delta + eta(pp.m_eff) * rate;
+  }
+  bool clamps() const { return end == EndOfContact::Clamp; }
   double stored_energy(double delta, const PairProperties&) const {
     return 0.5 * k_n * delta * delta;
   }

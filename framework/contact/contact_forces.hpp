@@ -335,7 +335,11 @@ private:
       const double delta = overlap(planes_[w], x, r);
       gap = std::min(gap, -delta);
       if (delta > 0.0) {
-        const ContactResult c = wall_result(p, i, w, delta, i * planes_.size() + w);
+        // Never frozen here (event_rk4 takes the frozen loop in evaluate): the plain law.
+        State scratch{};
+        State& state = history_of(wall_history_, i * planes_.size() + w, scratch);
+        const ContactResult c = wall_model_.template evaluate<false>(
+            wall_geometry(p, i, planes_[w], delta), state, dt_);
         f += c.force;
         if (rotating(p))
           t += c.torque_i;

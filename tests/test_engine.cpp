@@ -331,3 +331,63 @@ TEST(FusedPass, TwoThreadsGiveTheSameNumbersAsOne) {
     ASSERT_EQ(end[0].velocity[i], end[1].velocity[i]) << "particle " << i;
   }
 }
+
+// End time: a run ends at the first step at or past end_time (to a relative 1e-9), never short
+// of it and past it by less than a step; a multiple of dt up to rounding takes exactly that many.
+TEST(EndTime, StepCountIsTheFirstStepAtOrPast) {
+  for (const double dt : {7.3e-6, 3e-5, 1e-5, 1e-3, 0.1 / 3.0, 0.1}) {
+    for (const long n : {1L, 2L, 3L, 7L, 10L, 1000L, 3000L, 20000L, 410959L, 10000000L}) {
+      const double exact = static_cast<double>(n) * dt;
+      EXPECT_EQ(steps_to_reach(0.0, exact, dt), n) << n << " * " << dt;
+      EXPECT_EQ(steps_to_reach(0.0, exact * (1 + 1e-12), dt), n) << n << " * " << dt;
+      EXPECT_EQ(steps_to_reach(0.0, exact * (1 - 1e-12), dt), n) << n << " * " << dt;
+      // Anything further past n * dt than rounding needs one step more.
+      EXPECT_EQ(steps_to_reach(0.0, exact + 0.3 * dt, dt), n + 1) << n << " * " << dt;
+      EXPECT_EQ(steps_to_reach(0.0, exact + 0.7 * dt, dt), n + 1) << n << " * " << dt;
+      // From a later origin (a second run continuing the first).
+      EXPECT_EQ(steps_to_reach(1.0, 1.0 + exact, dt), n) << n << " * " << dt;
+    }
+  }
+  EXPECT_EQ(steps_to_reach(0.0, 0.0, 1e-3), 0);
+  EXPECT_EQ(steps_to_reach(1.0, 0.5, 1e-3), 0);
+}
+
+TEST(EndTime, RunEndsAtTheFirstStepAtOrPastEndTime) {
+  // end_time 3.0 with dt = 7.3e-6 s (410958.9 steps), and end times that are a third or a
+  // tenth of a step past a multiple, which rounding to the nearest step used to stop short of.
+  struct Case {
+    double dt, end;
+  };
+  for (const Case c : {Case{7.3e-6, 3.0}, Case{3e-5, 0.1}, Case{1e-4, 0.10003}, Case{1e-4, 0.10001},
+                       Case{1e-4, 0.10009}}) {
+    Scene s = parse_scene(kBounce, "bounce");
+    s.time_step.value = c.dt;
+    Simulation sim = compose(s);
+    std::visit(
+        [&](auto& e) {
+          long observed = 0;
+          e.run(c.end, [&](const auto&) {
+            ++observed;
+            return true;
+          });
+          EXPECT_GE(e.time(), c.end) << c.dt << " to " << c.end;
+          EXPECT_LT(e.time() - c.end, c.dt) << c.dt << " to " << c.end;
+          EXPECT_EQ(observed, e.steps());
+        },
+        sim);
+  }
+  // A multiple of dt takes exactly that many steps, also when asked for as n * dt * (1 + 1e-12).
+  for (const double factor : {1.0, 1 + 1e-12, 1 - 1e-12}) {
+    Scene s = parse_scene(kBounce, "bounce");
+    s.time_step.value = 1e-5;
+    Simulation sim = compose(s);
+    std::visit(
+        [&](auto& e) {
+          e.run(0.1 * factor);
+          EXPECT_EQ(e.steps(), 10000);
+          e.run(e.time() + 3000 * e.dt() * factor); // a second run continues from the first
+          EXPECT_EQ(e.steps(), 13000);
+        },
+        sim);
+  }
+}

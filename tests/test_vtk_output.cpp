@@ -1,9 +1,9 @@
 // The VTK series read back with VTK's own readers: points, arrays and times must be the
 // simulation state that was written, in both encodings; the walls are polygons on their planes.
-#include "simulation/simulation.hpp"
 #include "io/scene_outputs.hpp"
 #include "io/scene_yaml.hpp"
 #include "io/vtk_output.hpp"
+#include "simulation/simulation.hpp"
 
 #include <gtest/gtest.h>
 #include <vtkCellArray.h>
@@ -151,13 +151,69 @@ TEST(OutputSchedule, EveryStepsAndEveryTime) {
       due.push_back(s);
   EXPECT_EQ(due, (std::vector<long>{0, 3, 6, 9}));
 
-  // Every 0.01 s with dt = 0.003 s: the first step at or past each multiple (to half a step).
+  // Every 0.01 s with dt = 0.003 s: the first step at or past each multiple, never before it
+  // (0.009 is short of 0.01), and 0.03 = 10 * 0.003 up to rounding is at 0.03.
   OutputSchedule times({0, 0.01}, 0.003);
   due.clear();
   for (long s = 0; s <= 12; ++s)
     if (times.due(s, 0.003 * s))
       due.push_back(s);
-  EXPECT_EQ(due, (std::vector<long>{0, 3, 7, 10}));
+  EXPECT_EQ(due, (std::vector<long>{0, 4, 7, 10}));
+}
+
+// Drives a schedule over steps 0..n of dt and returns the steps it writes.
+static std::vector<long> due_steps(Cadence c, double dt, long n, double t0 = 0.0) {
+  OutputSchedule sched(c, dt);
+  std::vector<long> due;
+  for (long s = 0; s <= n; ++s)
+    if (sched.due(s, t0 + static_cast<double>(s) * dt))
+      due.push_back(s);
+  return due;
+}
+
+TEST(OutputSchedule, EveryTimeWritesAtTheFirstStepAtOrPastEachMultiple) {
+  // Steps that do not divide the interval, and steps that do up to rounding: each frame is the
+  // first step whose time is at or past k * every (to 1e-9 relative), one frame per multiple.
+  for (const double dt : {7.3e-6, 3e-5, 1e-5, 0.01 / 3.0, 1e-4, 2.5e-3}) {
+    const double every = 0.01;
+    const long n = static_cast<long>(0.2 / dt);
+    const std::vector<long> due = due_steps({0, every}, dt, n);
+    std::vector<long> expected;
+    for (long k = 0; k * every <= static_cast<double>(n) * dt * (1 + 1e-9); ++k) {
+      const double target = static_cast<double>(k) * every;
+      long s = 0;
+      while (static_cast<double>(s) * dt < target * (1 - 1e-9) - 1e-9 * dt)
+        ++s;
+      expected.push_back(s);
+    }
+    EXPECT_EQ(due, expected) << "dt " << dt;
+    for (std::size_t i = 0; i < due.size(); ++i) {
+      const double t = static_cast<double>(due[i]) * dt;
+      const double target = static_cast<double>(i) * every;
+      EXPECT_GE(t, target * (1 - 1e-9)) << "early: dt " << dt << " frame " << i;
+      EXPECT_LT(t - target, dt) << "late: dt " << dt << " frame " << i;
+    }
+  }
+  // An interval that is a whole number of steps writes exactly every that many steps.
+  EXPECT_EQ(due_steps({0, 0.5}, 0.1, 20), (std::vector<long>{0, 5, 10, 15, 20}));
+}
+
+TEST(OutputSchedule, TinyIntervalsWriteEveryStepAndDoNotHang) {
+  // every_time = 1e-320 (subnormal: time / every_time overflows) and a value below an ulp of
+  // the time (adding it to the time changes nothing): each step passes a multiple, so each step
+  // writes once, and the schedule returns.
+  const double dt = 1e-3;
+  const double t0 = 1.0;
+  for (const double every : {1e-320, 0x1p-60, dt / 2, dt}) {
+    ASSERT_EQ(t0 + 0x1p-60, t0);
+    const std::vector<long> due = due_steps({0, every}, dt, 50, t0);
+    ASSERT_EQ(due.size(), 51u) << "every " << every;
+    for (long s = 0; s <= 50; ++s)
+      EXPECT_EQ(due[static_cast<std::size_t>(s)], s);
+  }
+  // Just over a step: at most one frame per step, and none early.
+  const std::vector<long> due = due_steps({0, 1.5 * dt}, dt, 12);
+  EXPECT_EQ(due, (std::vector<long>{0, 2, 3, 5, 6, 8, 9, 11, 12}));
 }
 
 TEST(VtkSeries, RunStoppedByAnErrorLeavesAWholeSeries) {

@@ -17,7 +17,7 @@ particles:
   - {position: [0.5, 0.5, 0.5], velocity: [0.0, 0.0, 0.0], radius: 0.1, material: dem02_solid}
 integrator: velocity_verlet
 time_step: {fraction_of_collision_time: 5.0e-4}
-end_time: 3.0
+end_time: 3.0   # the run ends at the first step at or past it (doc/paraview.md)
 outputs:
   vtk: {folder: out/dem02, every_time: 0.01, format: binary}   # 301 frames, 100 per second
   trajectory_csv: {file: out/dem02/trajectory.csv, every_time: 0.01}

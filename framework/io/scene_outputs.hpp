@@ -1,10 +1,13 @@
 #pragma once
 // The outputs a scene declares (VTK series, trajectory CSV), driven at their cadences by an
 // observer of the run. A scene without outputs builds none of this.
+#include "base/time_reached.hpp"
 #include "io/trajectory_csv.hpp"
 #include "io/vtk_output.hpp"
 #include "scene/scene.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -12,17 +15,30 @@
 namespace vdem {
 
 // Decides at which steps a cadence writes: every N steps, or at the first step at or past each
-// multiple of a time interval.
+// multiple k * every_time of a time interval (k = 0, 1, ...), "at" to the rounding tolerance of
+// base/time_reached.hpp (the rule Engine::run applies to end_time, so a run whose end_time is a
+// multiple of every_time writes its last step). Never before a multiple, at most one frame per
+// step; an interval no longer than the step writes every step.
 class OutputSchedule {
 public:
   OutputSchedule(Cadence c, double dt) : c_(c), dt_(dt) {}
   bool due(long step, double time) {
     if (c_.every_steps > 0)
       return step % c_.every_steps == 0;
-    if (time + 0.5 * dt_ < next_time_)
+    if (time < next_time_ - time_reached_slack(next_time_, dt_))
       return false;
-    while (next_time_ <= time + 0.5 * dt_)
-      next_time_ += c_.every_time;
+    // Each step spans dt, so with every_time <= dt each one passes a multiple (and the quotient
+    // below could overflow: every_time may be 1e-320).
+    if (c_.every_time <= dt_)
+      return true;
+    // The next multiple this step has not reached, computed rather than counted up to (a loop
+    // adding every_time stops moving once every_time is below an ulp of the time). Here
+    // every_time > dt, so the quotient is at most the step count and one more interval moves.
+    const double reached = std::max(time + time_reached_slack(time, dt_), next_time_);
+    double k = std::floor(reached / c_.every_time) + 1.0;
+    if (k * c_.every_time <= reached) // the quotient rounded down across a multiple
+      k += 1.0;
+    next_time_ = k * c_.every_time;
     return true;
   }
 

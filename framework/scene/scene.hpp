@@ -61,6 +61,10 @@ struct TimeStepSpec {
 };
 
 // When an output writes a frame: every N steps, or every given interval of simulated time.
+// every_time writes at the first step at or past each multiple k * every_time (k = 0, 1, ...),
+// never before one and at most once a step; "at" allows a rounding tolerance of 1e-9 relative
+// (base/time_reached.hpp, the same rule as end_time). An interval no longer than the step
+// writes every step. The initial state (step 0) is always written.
 struct Cadence {
   long every_steps = 0;    // > 0: every N steps
   double every_time = 0.0; // > 0: at the first step at or past each multiple of this, s
@@ -101,6 +105,8 @@ struct Scene {
   enum class StabilityPolicy { Refuse, Warn, Off } stability_check = StabilityPolicy::Refuse;
   IntegratorKind integrator = IntegratorKind::VelocityVerlet;
   TimeStepSpec time_step;
+  // A run ends at the first step whose time is at or past end_time (to a relative 1e-9, see
+  // base/time_reached.hpp): never short of it, past it by less than one step.
   double end_time = 0.0; // s
   Outputs outputs;
 };

@@ -6,6 +6,7 @@
 #include "base/errors.hpp"
 #include "base/parallel.hpp"
 #include "base/particles.hpp"
+#include "base/time_reached.hpp"
 #include "contact/contact_forces.hpp"
 
 #include <fmt/format.h>
@@ -42,9 +43,12 @@ public:
     forces_->evaluate(p_);
   }
 
-  // Advances to t_end (or until observer(*this) returns false after a step).
+  // Advances to t_end (or until observer(*this) returns false after a step): stops at the first
+  // step whose time is at or past t_end (base/time_reached.hpp: "at" to a relative 1e-9), so a
+  // run never ends short of t_end and overshoots it by less than one step; a t_end that is a
+  // multiple of dt up to rounding (n * dt, or n * dt * (1 + 1e-12)) takes exactly n steps.
   template <class Observer> void run(double t_end, Observer&& observer) {
-    const long last = static_cast<long>(std::llround((t_end - t0_) / dt_));
+    const long last = steps_to_reach(t0_, t_end, dt_);
     // A scene without pair contacts with a staged integrator takes each step particle by
     // particle (fused_step); decided once per run.
     const bool fused = Integrator::staged && forces_->per_particle() && !p_.rotates();

@@ -5,6 +5,7 @@
 #include "harness/runner.hpp"
 #include "harness/stability_map.hpp"
 #include "harness/study.hpp"
+#include "io/progress.hpp"
 #include "io/scene_outputs.hpp"
 #include "io/scene_yaml.hpp"
 #include "simulation/simulation.hpp"
@@ -204,7 +205,14 @@ extern "C" void on_interrupt(int) {
   g_interrupted = 1;
 }
 
-int run_scene(const std::string& file, const std::optional<std::string>& output_dir) {
+// What `vdem run` prints while it runs (on stderr): see io/progress.hpp.
+struct ProgressOptions {
+  bool quiet = false;          // none at all
+  double line_interval = 10.0; // seconds between plain lines when stderr is not a terminal
+};
+
+int run_scene(const std::string& file, const std::optional<std::string>& output_dir,
+              const ProgressOptions& progress_options) {
   const Scene scene = load_scene(file);
   if (scene.stability_check == Scene::StabilityPolicy::Warn)
     for (const std::string& w : stability_problems(scene))
@@ -214,10 +222,24 @@ int run_scene(const std::string& file, const std::optional<std::string>& output_
   const auto seconds = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
+  const ProgressMode mode = progress_mode_for(stderr, progress_options.quiet);
+  const auto make_progress = [&](const auto& engine) {
+    return RunProgress(stderr, mode, engine.time(), scene.end_time, engine.steps(),
+                       progress_options.line_interval);
+  };
   if (!scene.outputs.any()) { // nothing to write: no output work at all
     std::visit(
         [&](auto& engine) {
-          engine.run(scene.end_time);
+          if (mode == ProgressMode::Off) {
+            engine.run(scene.end_time);
+          } else {
+            auto progress = make_progress(engine);
+            engine.run(scene.end_time, [&](const auto& e) {
+              progress.step(e.steps(), e.time());
+              return true;
+            });
+            progress.finish(engine.steps(), engine.time());
+          }
           print_summary(engine, seconds());
         },
         sim);
@@ -225,17 +247,21 @@ int run_scene(const std::string& file, const std::optional<std::string>& output_
   }
   SceneOutputs outputs(scene, resolve_time_step(scene), output_dir);
   fmt::print("{}", outputs.describe());
+  std::fflush(stdout); // before the progress on stderr, when both go to one terminal
   // Ctrl-C stops the run between steps, so every frame listed in the .pvd is whole.
   std::signal(SIGINT, on_interrupt);
   bool interrupted = false;
   std::visit(
       [&](auto& engine) {
         outputs.observe(0, engine.time(), engine.particles());
+        auto progress = make_progress(engine);
         engine.run(scene.end_time, [&](const auto& e) {
           outputs.observe(e.steps(), e.time(), e.particles());
+          progress.step(e.steps(), e.time());
           interrupted = g_interrupted != 0;
           return !interrupted;
         });
+        progress.finish(engine.steps(), engine.time());
         print_summary(engine, seconds());
       },
       sim);
@@ -271,11 +297,22 @@ int main(int argc, char** argv) {
   verify->add_option("--csv", csv,
                      "CSV file for the results (default: out/verification/CASE-VARIANT.csv)");
   verify->add_flag("--sweep-only", sweep_only, "verdict of the checks across the sweep only");
+  bool verify_quiet = false;
+  verify->add_flag("-q,--quiet,--no-progress", verify_quiet,
+                   "no progress line on stderr per point done (given when the case has several)");
 
   auto* run = app.add_subcommand("run", "run a scene file");
   std::string scene_file, output_dir;
   run->add_option("scene", scene_file, "scene YAML file")->required();
   run->add_option("--output-dir", output_dir, "folder for the scene's outputs");
+  ProgressOptions progress_options;
+  run->add_flag("-q,--quiet,--no-progress", progress_options.quiet,
+                "no progress on stderr (by default: a line rewritten in place on a terminal, "
+                "else a line every --progress-every seconds)");
+  run->add_option("--progress-every", progress_options.line_interval,
+                  "seconds between progress lines when stderr is not a terminal (at least 1)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
 
   auto* bench =
       app.add_subcommand("bench", "time a scene for each neighbour search and thread count");
@@ -302,6 +339,9 @@ int main(int argc, char** argv) {
   study->add_option("--csv", study_csv, "CSV file (default: out/study/CASE-study.csv)");
   study->add_option("--repeats", repeats, "timed repeats per run (median), after a warm-up")
       ->capture_default_str();
+  bool study_quiet = false;
+  study->add_flag("-q,--quiet,--no-progress", study_quiet,
+                  "no line on stderr per run done (its errors, elapsed and time left)");
   study->add_option("--check-order", expect_integrator,
                     "only this integrator; exit 1 unless its observed order is the expected one");
 
@@ -321,7 +361,8 @@ int main(int argc, char** argv) {
   try {
     if (*run)
       return run_scene(scene_file,
-                       output_dir.empty() ? std::nullopt : std::optional<std::string>(output_dir));
+                       output_dir.empty() ? std::nullopt : std::optional<std::string>(output_dir),
+                       progress_options);
     if (*bench)
       return bench_scene(bench_file, settle, bench_steps, searches, thread_counts, all_pairs_steps,
                          json);
@@ -350,7 +391,8 @@ int main(int argc, char** argv) {
       std::vector<std::string> integs = integrator_names();
       if (!expect_integrator.empty())
         integs = {expect_integrator};
-      const StudyResult r = run_study(*sc, integs, expect_integrator.empty() ? repeats : 1, stderr);
+      const StudyResult r = run_study(*sc, integs, expect_integrator.empty() ? repeats : 1,
+                                      study_quiet ? nullptr : stderr);
       const std::string csv_path =
           study_csv.empty() ? fmt::format("out/study/{}-study.csv", sc->name()) : study_csv;
       write_study_csv(csv_path, *sc, r);
@@ -378,6 +420,8 @@ int main(int argc, char** argv) {
     else if (point.empty())
       opts.csv_path = fmt::format("out/verification/{}-{}.csv", c->name(),
                                   opts.variant.empty() ? c->variants().front() : opts.variant);
+    if (!verify_quiet)
+      opts.progress = stderr;
     const SweepResult r = run_case(*c, opts, stdout);
     bool passed = r.passed();
     if (sweep_only) {

@@ -14,6 +14,7 @@ add_executable(vdem_unit_tests
   test_integrators.cpp
   test_neighbor.cpp
   test_probes.cpp
+  test_progress.cpp
   test_registry.cpp
   test_scene_yaml.cpp
   test_trajectory_csv.cpp
@@ -83,6 +84,23 @@ add_test(NAME cli.run_good_scene
           -DEXPECT_CODE=0 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
 set_tests_properties(cli.unreadable_scene cli.unstable_run_exits_3 cli.unknown_case
                      cli.run_good_scene PROPERTIES LABELS unit)
+
+# vdem run shows its progress on stderr (io/progress.hpp): not a terminal here, so plain lines
+# (one a second with --progress-every 1, the run takes a few seconds); none with --quiet.
+set(progress_line "progress: t = [0-9.e+]+ / 1000 s \\([0-9.]+ %\\), [0-9.]+[kM]? steps/s, elapsed [0-9.hms]+, left ~[0-9.hms]+\n")
+add_test(NAME cli.run_progress_lines
+  COMMAND ${CMAKE_COMMAND}
+          "-DCOMMAND=$<TARGET_FILE:vdem>;run;${CMAKE_CURRENT_SOURCE_DIR}/data/progress_run.yaml;--progress-every;1"
+          -DEXPECT_CODE=0 "-DEXPECT_STDERR=^(${progress_line})+$"
+          "-DEXPECT_STDOUT=^finished at t = 1000 s"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
+add_test(NAME cli.run_quiet_no_progress
+  COMMAND ${CMAKE_COMMAND}
+          "-DCOMMAND=$<TARGET_FILE:vdem>;run;${CMAKE_CURRENT_SOURCE_DIR}/data/progress_run.yaml;--progress-every;1;--quiet"
+          -DEXPECT_CODE=0 "-DEXPECT_STDERR=^$" "-DEXPECT_STDOUT=^finished at t = 1000 s"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
+set_tests_properties(cli.run_progress_lines cli.run_quiet_no_progress PROPERTIES LABELS unit
+                     TIMEOUT 120)
 
 # Where vdem finds its data (apps/data_root.hpp): in the build tree build/share/vdem, beside
 # build/apps/vdem; --data-root and $VDEM_DATA_ROOT override it, and a wrong one is named.

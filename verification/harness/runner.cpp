@@ -1,9 +1,12 @@
 #include "harness/runner.hpp"
 
+#include "io/progress.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
@@ -95,9 +98,20 @@ SweepResult run_case(const Case& c, const RunOptions& options, std::FILE* out) {
   fmt::print(out, "{} [{}]: {}\n  source: {}\n  tolerances: {}\n", c.name(), variant,
              c.requirement(), c.source(), c.tolerances());
   SweepResult result;
+  const auto started = std::chrono::steady_clock::now();
   for (const Point& p : points) {
     result.points.push_back(c.run(p, variant));
     print_point(c, result.points.back(), out);
+    if (options.progress && points.size() > 1) {
+      const int done = static_cast<int>(result.points.size()), total = int(points.size());
+      std::fflush(out); // the point's table first, when both go to one terminal
+      fmt::print(
+          options.progress, "[{:>3}/{}] {} {} {}; {}\n", done, total, c.name(), p.label,
+          verdict(result.points.back().passed()),
+          count_progress(
+              done, total,
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()));
+    }
   }
   if (options.sweep_checks && !options.point) {
     result.sweep_checks = c.sweep_checks(result.points, variant);

@@ -14,6 +14,7 @@ struct RunOptions {
   std::optional<std::string> point;    // only this point label
   std::optional<std::string> csv_path; // write every row of every point here
   bool sweep_checks = true;            // run the checks across points (needs the whole sweep)
+  std::FILE* progress = nullptr;       // a line per point done (of several) with the time left
 };
 
 // Throws std::invalid_argument for an unknown variant or point label.

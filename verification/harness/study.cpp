@@ -1,10 +1,12 @@
 #include "harness/study.hpp"
 
 #include "harness/fit.hpp"
+#include "io/progress.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
@@ -24,6 +26,7 @@ StudyResult run_study(const Case& c, const std::vector<std::string>& integrators
   StudyResult result;
   const int total = static_cast<int>(integrators.size()) * spec.count;
   int done = 0;
+  const auto started = std::chrono::steady_clock::now();
   for (const std::string& integ : integrators) {
     std::vector<double> fit_dt, fit_err;
     for (int i = 0; i < spec.count; ++i) {
@@ -43,11 +46,16 @@ StudyResult run_study(const Case& c, const std::vector<std::string>& integrators
         fit_dt.push_back(run.dt);
         fit_err.push_back(run.rms_error);
       }
+      ++done;
       if (progress)
-        fmt::print(progress,
-                   "[{:>3}/{}] {:<22} dt = t_c x {:<9.3g} max error {:.3e}  rms {:.3e}  "
-                   "{:.4f} s\n",
-                   ++done, total, integ, f, run.max_error, run.rms_error, run.wall_seconds);
+        fmt::print(
+            progress,
+            "[{:>3}/{}] {:<22} dt = t_c x {:<9.3g} max error {:.3e}  rms {:.3e}  "
+            "{:.4f} s; {}\n",
+            done, total, integ, f, run.max_error, run.rms_error, run.wall_seconds,
+            count_progress(
+                done, total,
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()));
     }
     // Least-squares slope of log(error) against log(dt).
     result.observed_order[integ] = power_law_exponent(fit_dt, fit_err);

@@ -1,0 +1,10 @@
+# DEM02's particle bouncing, then resting, for a few seconds of wall time with no outputs: the
+# run whose progress lines the CLI tests read (vdem run --progress-every 1).
+gravity: [0.0, 0.0, -9.81]
+materials: [{name: s, density: 2600.0}]
+contact: {k_n: 5.0e5, e_n: 0.9}
+walls: [{box: {min: [0, 0, 0], max: [1, 1, 1]}}]
+particles: [{position: [0.5, 0.5, 0.5], radius: 0.1, material: s}]
+integrator: velocity_verlet
+time_step: {fraction_of_collision_time: 1.0e-3}
+end_time: 1000.0

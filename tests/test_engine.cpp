@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <limits>
 #ifdef _OPENMP
 #include <omp.h>
@@ -80,6 +81,9 @@ TEST(Compose, ThreadCountIsTheScenesAndLeaksIntoNoOtherRun) {
   // a scene without `threads:` gets the default whatever ran before it.
   Scene s = parse_scene(kPair, "pair");
   const int default_threads = resolve_threads(s);
+#ifdef _OPENMP
+  const int openmp_default = omp_get_max_threads();
+#endif
   s.threads = 3;
   Simulation three = compose(s);
   std::visit(
@@ -92,8 +96,28 @@ TEST(Compose, ThreadCountIsTheScenesAndLeaksIntoNoOtherRun) {
   Simulation unset = compose(s);
   std::visit([&](auto& e) { EXPECT_EQ(e.threads(), default_threads); }, unset);
 #ifdef _OPENMP
-  EXPECT_EQ(omp_get_max_threads(), default_threads);
+  EXPECT_EQ(omp_get_max_threads(), openmp_default);
 #endif
+}
+
+TEST(Compose, DefaultIsOneThreadUnlessOmpNumThreadsAsks) {
+  // A default must not assume an idle machine (tools/bench/threads_under_load.py): one thread,
+  // unless the scene or OMP_NUM_THREADS asks for more.
+  Scene s = parse_scene(kPair, "pair");
+  const char* saved = std::getenv("OMP_NUM_THREADS");
+  const std::string keep = saved ? saved : "";
+  unsetenv("OMP_NUM_THREADS");
+  EXPECT_EQ(resolve_threads(s), 1);
+#ifdef _OPENMP
+  setenv("OMP_NUM_THREADS", "2", 1);
+  EXPECT_EQ(resolve_threads(s), omp_get_max_threads()); // OpenMP's count, read at its start
+#endif
+  s.threads = 2;
+  EXPECT_EQ(resolve_threads(s), 2);
+  if (saved)
+    setenv("OMP_NUM_THREADS", keep.c_str(), 1);
+  else
+    unsetenv("OMP_NUM_THREADS");
 }
 
 TEST(PairContact, NewtonsThirdLawAndMomentumToRoundOff) {

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <initializer_list>
 #include <limits>
 #include <type_traits>
@@ -47,14 +48,18 @@ double resolve_skin(const Scene& scene) {
   return 0.2 * r_max; // a tenth of the largest diameter, as the LAMMPS bench input uses
 }
 
+// One thread unless asked: on a shared machine, OpenMP threads that spin at barriers while the
+// other core is busy make a threaded run several times slower than one thread (4x on the
+// settling bed with one core busy, tools/bench/threads_under_load.py), so no default may assume
+// an idle machine. More threads come from the scene (`threads:`) or from OMP_NUM_THREADS.
 int resolve_threads(const Scene& scene) {
   if (scene.threads > 0)
     return scene.threads;
 #ifdef _OPENMP
-  return omp_get_max_threads();
-#else
-  return 1;
+  if (const char* n = std::getenv("OMP_NUM_THREADS"); n && *n)
+    return omp_get_max_threads();
 #endif
+  return 1;
 }
 
 FallBound::FallBound(const Scene& scene) {

@@ -14,7 +14,8 @@ bool scene_has_pair_contacts(const Scene& scene);
 // needs a list with a skin).
 NeighborMethod resolve_neighbor_method(const Scene& scene);
 double resolve_skin(const Scene& scene);
-// The scene's thread count, or OpenMP's default where it gives none.
+// The scene's thread count; where it gives none, OpenMP's count if OMP_NUM_THREADS is set, else
+// one thread (a default that does not assume an idle machine).
 int resolve_threads(const Scene& scene);
 
 // How far a particle of radius r starting at x0 can drop along gravity while its centre stays

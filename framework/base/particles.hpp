@@ -48,7 +48,7 @@ struct Particles {
     id.push_back(pid);
     contacts.push_back(0);
     if (rotating_)
-      add_rotation_of_last();
+      add_rotation_of(size() - 1);
   }
 
   // Gives every particle a rotational state (at rest), from then on carried by add().
@@ -62,7 +62,6 @@ struct Particles {
   }
 
 private:
-  void add_rotation_of_last() { add_rotation_of(size() - 1); }
   void add_rotation_of(std::size_t i) {
     angular_velocity.push_back(Vec3::Zero());
     angular_acceleration.push_back(Vec3::Zero());

@@ -400,6 +400,8 @@ private:
     const double delta = overlap(planes_[w], p.position[i], p.radius[i]);
     if (!(delta > 0.0))
       return kApart;
+    if (!wall_model_.normal.clamps())
+      return kActs; // no geometry needed: the force always acts
     return wall_model_.normal_acts(wall_geometry(p, i, planes_[w], delta)) ? kActs : kClamped;
   }
   [[gnu::always_inline]] void touching(const Particles& p, std::vector<std::uint8_t>& walls,
@@ -417,6 +419,10 @@ private:
           const double reach = p.radius[i] + p.radius[j];
           if (!(d.squaredNorm() < reach * reach)) {
             pairs.push_back(kApart);
+            continue;
+          }
+          if (!pair_model_.normal.clamps()) {
+            pairs.push_back(kActs);
             continue;
           }
           const double dist = d.norm();

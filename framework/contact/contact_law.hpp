@@ -122,11 +122,6 @@ struct ContactModel {
   static constexpr bool exerts_torque = Tangential::exerts_torque || Rolling::exerts_torque;
   static constexpr bool continues_below_zero = Normal::continues_below_zero;
 
-  // The normal part alone, for the many callers that need only its magnitude.
-  double normal_force(double overlap, double rate, const PairProperties& pp) const {
-    return normal.normal_force(overlap, rate, pp);
-  }
-
   // The contact's force, torques and (with kEnergies) energies; a law with history advances
   // `state` over the step dt. The contact loops ask for no energies, so they cost nothing there.
   // Whether the normal force acts at this state: always, unless the law clamps it and its

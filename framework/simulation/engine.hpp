@@ -53,15 +53,7 @@ public:
     // particle (fused_step); decided once per run.
     const bool fused = Integrator::staged && forces_->per_particle() && !p_.rotates();
     while (steps_ < last) {
-      if (fused) {
-        const Health h = fused_step();
-        ++steps_;
-        judge(h);
-      } else {
-        integrator_.step(p_, dt_, threads_, System{this});
-        ++steps_;
-        check_health();
-      }
+      advance(fused);
       if (!observer(static_cast<const Engine&>(*this)))
         break;
     }
@@ -112,17 +104,25 @@ private:
     bool too_fast = false;
   };
 
+  // One step, fused or staged, and its health checks.
+  void advance(bool fused) {
+    if constexpr (Integrator::staged) {
+      if (fused) {
+        const Health h = fused_step();
+        ++steps_;
+        judge(h);
+        return;
+      }
+    }
+    integrator_.step(p_, dt_, threads_, System{this});
+    ++steps_;
+    check_health();
+  }
+
   // Both stages, the particle's forces and its health terms in one pass, with the particle's
   // state in registers. Same numbers as integrator_.step (see integrators.hpp). Rotation needs
   // no place here: rotating particles take the staged loop (run).
-  Health fused_step() {
-    if constexpr (!Integrator::staged) {
-      return {};
-    } else {
-      return fused_pass();
-    }
-  }
-  Health fused_pass() requires Integrator::staged {
+  Health fused_step() requires Integrator::staged {
     integrator_.prepare(p_);
     ForceField& forces = *forces_;
     forces.begin_particle_pass(p_);

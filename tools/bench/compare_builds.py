@@ -15,7 +15,8 @@ import os
 import statistics
 import subprocess
 import sys
-import tempfile
+
+from settling_scene import settling_scene  # noqa: E402 (beside this file)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
@@ -31,19 +32,6 @@ def bench_step(build, core):
     out = run(["taskset", "-c", str(core), exe, "--benchmark_format=json",
                "--benchmark_min_time=0.5"])
     return {b["name"]: b["time_per_step"] for b in json.loads(out)["benchmarks"]}
-
-
-def settling_scene():
-    """data/scenes/settling_10k.yaml with its particle file, generated as settling.py does."""
-    work = tempfile.mkdtemp(prefix="vdem_compare_")
-    subprocess.run([sys.executable, os.path.join(ROOT, "bench", "settling", "gen_scene.py"),
-                    "10000", "20", "--prefix", os.path.join(work, "scene")], check=True,
-                   capture_output=True)
-    scene = open(os.path.join(ROOT, "data", "scenes", "settling_10k.yaml")).read()
-    path = os.path.join(work, "scene.yaml")
-    with open(path, "w") as f:
-        f.write(scene.replace("settling_10k.xyzr", "scene.xyzr"))
-    return path
 
 
 def settling(build, core, steps, settle, threads, scene):

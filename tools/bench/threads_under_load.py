@@ -15,21 +15,10 @@ import os
 import statistics
 import subprocess
 import sys
-import tempfile
+
+from settling_scene import settling_scene  # noqa: E402 (beside this file)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-
-
-def scene():
-    work = tempfile.mkdtemp(prefix="vdem_threads_")
-    subprocess.run([sys.executable, os.path.join(ROOT, "bench", "settling", "gen_scene.py"),
-                    "10000", "20", "--prefix", os.path.join(work, "scene")], check=True,
-                   capture_output=True)
-    text = open(os.path.join(ROOT, "data", "scenes", "settling_10k.yaml")).read()
-    path = os.path.join(work, "scene.yaml")
-    with open(path, "w") as f:
-        f.write(text.replace("settling_10k.xyzr", "scene.xyzr"))
-    return path
 
 
 def bench(vdem, path, threads, steps, env):
@@ -50,7 +39,7 @@ def main():
     ap.add_argument("--rounds", type=int, default=3)
     a = ap.parse_args()
     vdem = os.path.join(a.build, "apps", "vdem")
-    path = scene()
+    path = settling_scene()
     base = {k: v for k, v in os.environ.items() if not k.startswith(("OMP_", "GOMP_"))}
     configs = [("1 thread", 1, {}), ("2 threads, default wait policy", 2, {}),
                ("2 threads, OMP_WAIT_POLICY=passive", 2, {"OMP_WAIT_POLICY": "passive"})]

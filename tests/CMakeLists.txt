@@ -8,6 +8,7 @@ add_executable(vdem_unit_tests
   test_contact_history.cpp
   test_contact_laws.cpp
   test_material_pairs.cpp
+  test_friction.cpp
   test_damping.cpp
   test_engine.cpp
   test_event_clamp.cpp

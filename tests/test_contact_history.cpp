@@ -28,6 +28,7 @@ struct TestTangentialSpring {
   static constexpr bool has_state = true;
   static constexpr bool exerts_torque = true;
   double k_t = 0.0;
+  template <bool kEnergies>
   void add(const ContactGeometry& g, double, State& s, double dt, ContactResult& out) const {
     const Vec3 vt = g.relative_velocity - g.relative_velocity.dot(g.normal) * g.normal;
     s.xi += vt * dt;
@@ -37,7 +38,7 @@ struct TestTangentialSpring {
     out.torque_i += (-g.lever_i * g.normal).cross(ft);
     out.torque_j += (g.lever_j * g.normal).cross(-ft);
   }
-  double frequency_ratio() const { return 0.0; }
+  double frequency_ratio(const PairProperties&) const { return 0.0; }
 };
 static_assert(TangentialContactLaw<TestTangentialSpring>);
 

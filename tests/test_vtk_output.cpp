@@ -103,6 +103,34 @@ TEST_P(VtkRoundTrip, FramesHoldTheStateAndThePvdTheTimes) {
   EXPECT_EQ(data->GetFieldData()->GetArray("TimeValue")->GetTuple1(0), 0.25);
 }
 
+TEST(VtkRotation, RotatingParticlesCarryTheirSpinAndTorque) {
+  // Written only where particles rotate (a scene with friction): a frictionless frame has
+  // neither array, a rotating one has both, read back exactly.
+  const fs::path dir = fresh_dir("vtk_rotation");
+  VtkSeriesWriter w(dir.string(), VtkEncoding::Binary);
+  Particles p = sample_particles();
+  w.write_frame(0.0, p);
+  p.enable_rotation();
+  p.angular_velocity[2] = Vec3(3.0, -4.0, 1.0 / 3.0);
+  p.torque[1] = Vec3(0.0, 2e-6, -1e-7);
+  w.write_frame(0.5, p);
+  const auto still = read_vtp(dir / "particles_000000.vtp");
+  EXPECT_EQ(still->GetPointData()->GetArray("angular_velocity"), nullptr);
+  EXPECT_EQ(still->GetPointData()->GetArray("torque"), nullptr);
+  const auto spun = read_vtp(dir / "particles_000001.vtp");
+  vtkDataArray* w_arr = spun->GetPointData()->GetArray("angular_velocity");
+  vtkDataArray* t_arr = spun->GetPointData()->GetArray("torque");
+  ASSERT_NE(w_arr, nullptr);
+  ASSERT_NE(t_arr, nullptr);
+  for (vtkIdType i = 0; i < 3; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const double* a = w_arr->GetTuple3(i);
+    EXPECT_EQ(Vec3(a[0], a[1], a[2]), p.angular_velocity[k]);
+    const double* t = t_arr->GetTuple3(i);
+    EXPECT_EQ(Vec3(t[0], t[1], t[2]), p.torque[k]);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Encodings, VtkRoundTrip,
                          ::testing::Values(VtkEncoding::Binary, VtkEncoding::Ascii));
 

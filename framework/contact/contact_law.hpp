@@ -63,6 +63,9 @@ concept NormalContactLaw = requires(const L& law, double overlap, double rate,
   // reaches zero inside a contact its slope jumps, an event that event_rk4 locates.
   { law.unclamped_force(overlap, rate, pp) } -> std::convertible_to<double>;
   { law.clamps() } -> std::convertible_to<bool>;
+  // The elastic part of the force (the spring's, no dashpot), N: what a Coulomb limit sees
+  // while a pulling dashpot makes the whole force attractive (ContactModel::friction_bound).
+  { law.elastic_force(overlap, pp) } -> std::convertible_to<double>;
   // Energy held by the spring at this overlap, J.
   { law.stored_energy(overlap, pp) } -> std::convertible_to<double>;
   // Dashpot power at this overlap and rate, W.
@@ -81,14 +84,17 @@ concept NormalContactLaw = requires(const L& law, double overlap, double rate,
 // history keeps no table at all; `exerts_torque` says whether particles must rotate.
 template <class L>
 concept TangentialContactLaw = std::default_initializable<typename L::State> &&
-    requires(const L& law, const ContactGeometry& g, double normal_force, typename L::State& state,
-             double dt, ContactResult& out) {
+    requires(const L& law, const ContactGeometry& g, double bound, typename L::State& state,
+             double dt, ContactResult& out, const PairProperties& pp) {
   { L::has_state } -> std::convertible_to<bool>;
   { L::exerts_torque } -> std::convertible_to<bool>;
-  // Adds its force and torques (and energies) to out, updating state over the step dt.
-  law.add(g, normal_force, state, dt, out);
-  // The fastest tangential mode relative to the normal one, omega_t / omega_n (0: none).
-  { law.frequency_ratio() } -> std::convertible_to<double>;
+  // Adds its force and torques (with kEnergies, its energies too) to out, updating state over
+  // the step dt. `bound` is the normal force a Coulomb limit sees (>= 0; friction_bound).
+  law.template add<true>(g, bound, state, dt, out);
+  law.template add<false>(g, bound, state, dt, out);
+  // The fastest tangential mode of this contact relative to the normal one, omega_t / omega_n
+  // (0: none), for the pre-run step check.
+  { law.frequency_ratio(pp) } -> std::convertible_to<double>;
 };
 
 template <class L>
@@ -100,8 +106,10 @@ struct NoTangential {
   static constexpr bool has_state = false;
   static constexpr bool exerts_torque = false;
   static constexpr const char* name = "none";
+  bool operator==(const NoTangential&) const = default;
+  template <bool kEnergies>
   void add(const ContactGeometry&, double, State&, double, ContactResult&) const {}
-  double frequency_ratio() const { return 0.0; }
+  double frequency_ratio(const PairProperties&) const { return 0.0; }
 };
 using NoRolling = NoTangential;
 
@@ -121,6 +129,19 @@ struct ContactModel {
   static constexpr bool has_state = Tangential::has_state || Rolling::has_state;
   static constexpr bool exerts_torque = Tangential::exerts_torque || Rolling::exerts_torque;
   static constexpr bool continues_below_zero = Normal::continues_below_zero;
+
+  bool operator==(const ContactModel&) const = default;
+
+  // The normal force a Coulomb limit sees, >= 0. With a clamped law, the force itself. With
+  // `pull`, the spring's part only: the dashpot's c(delta) d(delta)/dt integrates to zero over a
+  // contact that starts and ends at zero overlap, so the bound's impulse equals the normal
+  // impulse m (1 + e) v_n and a contact that slides throughout changes the tangential velocity
+  // by exactly mu (1 + e) v_n, as rigid-body impact theory says; bounding by the whole force
+  // clipped at zero would add mu times the attractive tail's impulse (doc/physics.md).
+  double friction_bound(const ContactGeometry& g, double fn) const {
+    return normal.clamps() ? std::max(fn, 0.0)
+                           : std::max(normal.elastic_force(g.overlap, g.pair), 0.0);
+  }
 
   // The contact's force, torques and (with kEnergies) energies; a law with history advances
   // `state` over the step dt. The contact loops ask for no energies, so they cost nothing there.
@@ -143,10 +164,14 @@ struct ContactModel {
       out.stored_energy = normal.stored_energy(g.overlap, g.pair);
       out.dissipation = normal.dissipation(g.overlap, rate, g.pair);
     }
-    if constexpr (!std::is_same_v<Tangential, NoTangential>)
-      tangential.add(g, fn, state.tangential, dt, out);
-    if constexpr (!std::is_same_v<Rolling, NoRolling>)
-      rolling.add(g, fn, state.rolling, dt, out);
+    if constexpr (!std::is_same_v<Tangential, NoTangential> ||
+                  !std::is_same_v<Rolling, NoRolling>) {
+      const double bound = friction_bound(g, fn);
+      if constexpr (!std::is_same_v<Tangential, NoTangential>)
+        tangential.template add<kEnergies>(g, bound, state.tangential, dt, out);
+      if constexpr (!std::is_same_v<Rolling, NoRolling>)
+        rolling.template add<kEnergies>(g, bound, state.rolling, dt, out);
+    }
     (void)state, (void)dt;
     return out;
   }
@@ -154,7 +179,7 @@ struct ContactModel {
   // The stiffest linear mode of this contact: the normal one, or a faster tangential one.
   LinearFrequency linear_frequency(const PairProperties& pp, double impact_speed) const {
     LinearFrequency f = normal.linear_frequency(pp, impact_speed);
-    const double ratio = std::max(tangential.frequency_ratio(), rolling.frequency_ratio());
+    const double ratio = std::max(tangential.frequency_ratio(pp), rolling.frequency_ratio(pp));
     if (ratio > 1.0)
       f.omega0 *= ratio;
     return f;

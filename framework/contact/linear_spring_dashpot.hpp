@@ -54,6 +54,7 @@ struct LinearSpringDashpot {
     return k_n * delta + eta(pp.m_eff) * rate;
   }
   bool clamps() const { return end == EndOfContact::Clamp; }
+  double elastic_force(double delta, const PairProperties&) const { return k_n * delta; }
   double stored_energy(double delta, const PairProperties&) const {
     return 0.5 * k_n * delta * delta;
   }

@@ -113,8 +113,71 @@ void read_material_pairs(const YamlReader& r, const YAML::Node& n, Scene& s, boo
   }
 }
 
+double friction_coefficient(const YamlReader& r, const YAML::Node& n, const std::string& key) {
+  const double v = r.number(n, key);
+  if (!(v >= 0.0 && std::isfinite(v)))
+    r.fail(key, fmt::format("must be a finite number >= 0, got {}", v), n);
+  return v;
+}
+
+// contact.tangential: {law: linear | mindlin | none, k_t | k_t_ratio, damping, friction,
+// friction_wall} (contact/tangential.hpp).
+void read_tangential(const YamlReader& r, const YAML::Node& n, Scene& s) {
+  const std::string key = "contact.tangential";
+  if (!n.IsMap())
+    r.fail(key, "must be a map {law, friction, ...}", n);
+  TangentialSpec& t = s.contact.tangential;
+  const bool hertz = s.contact.law == NormalLaw::Hertz;
+  const std::string law = r.text(r.child(n, key, "law"), key + ".law");
+  if (law == "none") {
+    r.allow_keys(n, key, {"law"});
+    return;
+  }
+  if (law == "linear") {
+    if (hertz)
+      r.fail(key + ".law",
+             "'linear' needs contact.law linear_spring_dashpot; with hertz use "
+             "'mindlin'",
+             n["law"]);
+    t.law = TangentialLaw::Linear;
+    r.allow_keys(n, key, {"law", "k_t", "k_t_ratio", "damping", "friction", "friction_wall"});
+    if (n["k_t"] && n["k_t_ratio"])
+      r.fail(key + ".k_t_ratio", "give k_t or k_t_ratio, not both", n["k_t_ratio"]);
+    if (n["k_t"])
+      t.k_t = positive(r, n["k_t"], key + ".k_t");
+    else if (n["k_t_ratio"])
+      t.k_t_ratio = positive(r, n["k_t_ratio"], key + ".k_t_ratio");
+    else
+      r.fail(key, "missing k_t (N/m) or k_t_ratio (k_t / k_n, MFIX's KT_FAC)", n);
+    if (n["damping"]) {
+      t.damping = r.number(n["damping"], key + ".damping");
+      if (!(t.damping >= 0.0 && std::isfinite(t.damping)))
+        r.fail(key + ".damping",
+               fmt::format("must be a finite number >= 0 (eta_t / eta_n), "
+                           "got {}",
+                           t.damping),
+               n["damping"]);
+    }
+  } else if (law == "mindlin") {
+    if (!hertz)
+      r.fail(key + ".law",
+             "'mindlin' needs contact.law hertz (its stiffness comes from the "
+             "moduli); with linear_spring_dashpot use 'linear'",
+             n["law"]);
+    t.law = TangentialLaw::Mindlin;
+    r.allow_keys(n, key, {"law", "friction", "friction_wall"});
+  } else {
+    r.fail(key + ".law", fmt::format("unknown law '{}' (known: none, linear, mindlin)", shown(law)),
+           n["law"]);
+  }
+  t.friction = friction_coefficient(r, r.child(n, key, "friction"), key + ".friction");
+  if (n["friction_wall"])
+    t.friction_wall = friction_coefficient(r, n["friction_wall"], key + ".friction_wall");
+}
+
 void read_contact(const YamlReader& r, const YAML::Node& n, Scene& s) {
-  r.allow_keys(n, "contact", {"law", "k_n", "e_n", "wall", "end_of_contact", "mixing", "pairs"});
+  r.allow_keys(n, "contact",
+               {"law", "k_n", "e_n", "wall", "end_of_contact", "mixing", "pairs", "tangential"});
   ContactSpec& c = s.contact;
   if (n["law"]) {
     const std::string law = r.text(n["law"], "contact.law");
@@ -184,6 +247,8 @@ void read_contact(const YamlReader& r, const YAML::Node& n, Scene& s) {
       r.fail("contact.end_of_contact", fmt::format("must be 'pull' or 'clamp', got '{}'", shown(v)),
              e);
   }
+  if (const YAML::Node t = n["tangential"])
+    read_tangential(r, t, s);
 }
 
 // gas: {density, viscosity, velocity, drag}: a uniform gas (forces/uniform_gas.hpp).
@@ -323,11 +388,19 @@ void read_particles(const YamlReader& r, const YAML::Node& n, Scene& s) {
     r.fail("particles", "must be a non-empty list of {position, radius, material}", n);
   for (std::size_t i = 0; i < n.size(); ++i) {
     const std::string key = fmt::format("particles[{}]", i);
-    r.allow_keys(n[i], key, {"position", "velocity", "radius", "material"});
+    r.allow_keys(n[i], key, {"position", "velocity", "angular_velocity", "radius", "material"});
     ParticleSpec p;
     p.position = r.vector3(r.child(n[i], key, "position"), key + ".position");
     if (n[i]["velocity"])
       p.velocity = r.vector3(n[i]["velocity"], key + ".velocity");
+    if (const YAML::Node w = n[i]["angular_velocity"]) {
+      p.angular_velocity = r.vector3(w, key + ".angular_velocity");
+      if (s.contact.tangential.law == TangentialLaw::None && p.angular_velocity != Vec3::Zero())
+        r.fail(key + ".angular_velocity",
+               "no contact law here exerts torques (contact.tangential), so a spin would never "
+               "act or change: give a tangential law or drop it",
+               w);
+    }
     p.radius = positive(r, r.child(n[i], key, "radius"), key + ".radius");
     const YAML::Node mat = r.child(n[i], key, "material");
     const std::string name = r.text(mat, key + ".material");
@@ -415,8 +488,7 @@ Scene read_scene(const YamlReader& r, const YAML::Node& root) {
   r.allow_keys(root, "",
                {"gravity", "materials", "contact", "walls", "particles", "gas", "integrator",
                 "time_step", "end_time", "outputs", "neighbor_search", "threads",
-                "allow_initial_overlap",
-                "allow_initial_wall_overlap", "stability_check"});
+                "allow_initial_overlap", "allow_initial_wall_overlap", "stability_check"});
   Scene s;
   s.source = r.file();
   if (root["gravity"])

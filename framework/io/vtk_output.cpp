@@ -107,6 +107,10 @@ void VtkSeriesWriter::write_frame(double time, const Particles& p) {
   pd->AddArray(vector_array("force", p.force));
   pd->AddArray(id);
   pd->AddArray(contacts);
+  if (p.rotates()) { // only scenes whose contacts exert torques carry a rotation
+    pd->AddArray(vector_array("angular_velocity", p.angular_velocity));
+    pd->AddArray(vector_array("torque", p.torque));
+  }
   pd->SetActiveScalars("speed");
   vtkNew<vtkDoubleArray> t;
   t->SetName("TimeValue"); // the frame's time, also inside the file itself

@@ -131,7 +131,11 @@ namespace {
 double falling_speed(const Scene& scene, const FallBound& fall, const ParticleSpec& ps) {
   const double drop = fall.drop(ps.position, ps.radius);
   const double h = std::isfinite(drop) ? drop : 0.0;
-  return std::sqrt(ps.velocity.squaredNorm() + 2.0 * scene.gravity.norm() * h);
+  // A spin's energy may turn into translation through friction: (1/2) I w^2 = (1/2) m (0.4 r^2
+  // w^2).
+  return std::sqrt(ps.velocity.squaredNorm() +
+                   0.4 * ps.radius * ps.radius * ps.angular_velocity.squaredNorm() +
+                   2.0 * scene.gravity.norm() * h);
 }
 // The slip a particle can reach between contacts: max(|w0|, w_t).
 double free_slip_speed(const Scene& scene, const ParticleSpec& ps) {

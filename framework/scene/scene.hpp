@@ -9,6 +9,7 @@
 #include "neighbor/neighbor_search.hpp"
 #include "walls/plane.hpp"
 
+#include <cmath>
 #include <limits>
 #include <optional>
 #include <string>
@@ -41,6 +42,23 @@ struct MaterialPairSpec {
   std::optional<double> e_n = std::nullopt;
 };
 
+// The tangential law and its parameters (contact/tangential.hpp). None: frictionless contacts,
+// no rotation, no history. Linear: a spring k_t (absolute, or k_t_ratio x k_n as MFIX's KT_FAC)
+// and a dashpot eta_t = damping x eta_n (MFIX's DES_ETAT_FAC), for the linear normal law.
+// Mindlin: k_t = 8 G* sqrt(R* delta) from the materials, damped by the Hertz law's restitution
+// rule, for Hertz. Both capped by Coulomb friction, friction_wall against walls.
+enum class TangentialLaw { None, Linear, Mindlin };
+struct TangentialSpec {
+  TangentialLaw law = TangentialLaw::None;
+  double k_t = std::numeric_limits<double>::quiet_NaN();       // N/m; or
+  double k_t_ratio = std::numeric_limits<double>::quiet_NaN(); // k_t / k_n
+  double damping = 0.0;                                        // eta_t / eta_n (linear)
+  double friction = 0.0;                                       // mu, particle-particle
+  double friction_wall =
+      std::numeric_limits<double>::quiet_NaN(); // mu, particle-wall; NaN: friction
+  double wall_friction() const { return std::isnan(friction_wall) ? friction : friction_wall; }
+};
+
 // Contact parameters (MFIX's KN/DES_EN_INPUT and KN_W/DES_EN_WALL_INPUT, per material pair).
 // Resolved per pair of materials by scene/material_pairs.hpp: a particle pair of materials a
 // and b takes an explicit `pairs` entry, else the mixing rule applied to each material's own
@@ -61,6 +79,7 @@ struct ContactSpec {
   double wall_youngs_modulus = std::numeric_limits<double>::infinity();
   double wall_poisson_ratio = 0.0;
   EndOfContact end_of_contact = EndOfContact::Pull;
+  TangentialSpec tangential;
 };
 
 struct NeighborSearchSpec {
@@ -73,6 +92,7 @@ struct ParticleSpec {
   Vec3 velocity = Vec3::Zero();
   double radius = 0.0;
   int material = 0;
+  Vec3 angular_velocity = Vec3::Zero(); // rad/s; only a model with torques lets it act
 };
 
 struct TimeStepSpec {

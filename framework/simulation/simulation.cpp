@@ -15,6 +15,10 @@ template class ContactForces<LsdModel>;
 template class ContactForces<HertzModel>;
 template class ContactForces<LsdTableModel>;
 template class ContactForces<HertzTableModel>;
+template class ContactForces<LsdFrictionModel>;
+template class ContactForces<HertzMindlinModel>;
+template class ContactForces<LsdFrictionTableModel>;
+template class ContactForces<HertzMindlinTableModel>;
 
 std::unique_ptr<ForceField> make_force_field(const Scene& scene, double dt) {
   return with_contact_models(scene, [&](auto models) -> std::unique_ptr<ForceField> {
@@ -46,6 +50,8 @@ double kinetic_energy_bound(const Scene& scene, const Particles& p, const ForceF
   const FallBound fall(scene);
   for (std::size_t i = 0; i < p.size(); ++i) {
     energy += 0.5 * p.mass[i] * p.velocity[i].squaredNorm();
+    if (p.rotates()) // a spin can turn into translation through friction
+      energy += 0.5 * p.angular_velocity[i].squaredNorm() / p.inv_inertia[i];
     const double drop = fall.drop(p.position[i], p.radius[i]);
     if (std::isinf(drop))
       return inf;
@@ -66,8 +72,11 @@ Simulation compose(const Scene& scene) {
     throw InputError(scene.source, "integrator",
                      "event_rk4 cannot yet carry contact history across its substeps; choose "
                      "another integrator for a contact model with history");
-  if (forces->exerts_torque())
+  if (forces->exerts_torque()) {
     particles.enable_rotation();
+    for (std::size_t i = 0; i < scene.particles.size(); ++i)
+      particles.angular_velocity[i] = scene.particles[i].angular_velocity;
+  }
   EngineLimits limits;
   limits.max_kinetic_energy = kinetic_energy_bound(scene, particles, *forces);
   // The travel check guards contact resolution: without any possible contact a long step

@@ -1,0 +1,129 @@
+#pragma once
+// Tangential contact laws with a Coulomb limit and a history: the tangential displacement xi of
+// the contact point, accumulated while the contact lasts (Cundall and Strack 1979). Conventions,
+// each chosen among what peer codes do and tested against the alternative (doc/physics.md
+// section 9):
+// - The history is kept in the tangent plane as the normal turns: projected onto the current
+//   plane and rescaled to its former length (as LAMMPS does), so a pair that turns as a rigid
+//   body keeps its stored energy.
+// - The Coulomb limit bounds the spring and the dashpot together: |F_t| <= mu F_b. At the limit
+//   the history is reset to what the spring alone must hold for spring + dashpot to equal the
+//   capped force, xi = -(F_t + eta_t v_t) / k_t, so the contact resumes sticking smoothly.
+// - F_b is ContactModel::friction_bound: the normal force, or with `pull` its spring part.
+// - The lever arm is the distance to the contact point in the middle of the overlap, r - delta/2.
+#include "contact/contact_law.hpp"
+
+#include <cmath>
+
+namespace vdem {
+
+struct TangentialHistory {
+  Vec3 xi = Vec3::Zero(); // m, tangential displacement of the contact point
+};
+
+// The spring-dashpot step shared by both laws: rotates the history into the tangent plane,
+// advances it by the sliding velocity over dt, applies the Coulomb limit, and adds the force on i
+// and the torques to out. Returns whether the contact slides (the limit acts).
+template <bool kEnergies>
+bool coulomb_spring_dashpot(const ContactGeometry& g, double k_t, double eta_t, double mu,
+                            double bound, TangentialHistory& h, double dt, ContactResult& out) {
+  const Vec3& n = g.normal;
+  const Vec3 vt = g.relative_velocity - g.relative_velocity.dot(n) * n;
+  Vec3 xi = h.xi;
+  if (const double len2 = xi.squaredNorm(); len2 > 0.0) {
+    xi -= xi.dot(n) * n;
+    if (const double in_plane2 = xi.squaredNorm(); in_plane2 > 0.0)
+      xi *= std::sqrt(len2 / in_plane2);
+  }
+  xi += vt * dt;
+  Vec3 ft = -k_t * xi - eta_t * vt;
+  const double cap = mu * bound;
+  const double f2 = ft.squaredNorm();
+  const bool slides = f2 > cap * cap;
+  if (slides) {
+    ft *= cap / std::sqrt(f2);
+    xi = -(ft + eta_t * vt) / k_t;
+  }
+  h.xi = xi;
+  out.force += ft;
+  // The force acts at the contact point, -lever_i n from i's centre and +lever_j n from j's
+  // (where j feels -F_t): both torques are -lever (n x F_t).
+  const Vec3 nxf = n.cross(ft);
+  out.torque_i -= g.lever_i * nxf;
+  out.torque_j -= g.lever_j * nxf;
+  if constexpr (kEnergies) {
+    out.stored_energy += 0.5 * k_t * xi.squaredNorm();
+    // The power the tangential force takes from the bodies less what its spring stores: the
+    // dashpot's while sticking; while sliding the spring's length stays at the limit's, so all
+    // of -F_t . v_t is dissipated.
+    out.dissipation += slides ? -ft.dot(vt) : eta_t * vt.squaredNorm();
+  }
+  return slides;
+}
+
+// Linear spring + dashpot with a Coulomb limit (Cundall-Strack; MFIX, LAMMPS linear_history).
+// k_t is absolute, or MFIX's KT_FAC times k_n, resolved per pair of materials when built;
+// eta_t = damping x eta_n (MFIX's DES_ETAT_FAC), kept as a factor of sqrt(m*) like eta_n's.
+struct LinearTangential {
+  using State = TangentialHistory;
+  static constexpr bool has_state = true;
+  static constexpr bool exerts_torque = true;
+  static constexpr const char* name = "linear";
+  double k_t = 0.0;          // N/m
+  double eta_per_sqrt_m = 0; // eta_t / sqrt(m*), N s/m / sqrt(kg)
+  double mu = 0.0;           // Coulomb friction coefficient
+  double kt_over_kn = 0.0;   // for the step check
+
+  bool operator==(const LinearTangential&) const = default;
+
+  template <bool kEnergies>
+  void add(const ContactGeometry& g, double bound, State& s, double dt, ContactResult& out) const {
+    coulomb_spring_dashpot<kEnergies>(g, k_t, eta_per_sqrt_m * std::sqrt(g.pair.m_eff), mu, bound,
+                                      s, dt, out);
+  }
+  // The sticking contact is an oscillator of the tangential displacement: for solid spheres
+  // (I = 2/5 m r^2, lever <= r) omega_t^2 = k_t (1/m* + r_i^2/I_i + r_j^2/I_j) <= 3.5 k_t / m*
+  // for any two spheres and against a wall, so omega_t / omega_n <= sqrt(3.5 k_t / k_n).
+  double frequency_ratio(const PairProperties&) const { return std::sqrt(3.5 * kt_over_kn); }
+};
+static_assert(TangentialContactLaw<LinearTangential>);
+
+// Mindlin's no-slip stiffness for Hertz contacts, k_t = 8 G* a with a = sqrt(R* delta), with the
+// same Coulomb limit; the force is -k_t(delta) xi - eta_t v_t on the whole displacement, and
+// eta_t = 2 sqrt(5/6) |beta| sqrt(k_t m*), the normal dashpot's rule with k_t for S_n (as
+// LIGGGHTS's hertz/mindlin). 1/G* = (2 - nu_i)/G_i + (2 - nu_j)/G_j, G = E / (2 (1 + nu)).
+struct MindlinTangential {
+  using State = TangentialHistory;
+  static constexpr bool has_state = true;
+  static constexpr bool exerts_torque = true;
+  static constexpr const char* name = "mindlin";
+  double gstar = 0.0;          // G*, Pa
+  double damping_factor = 0.0; // 2 sqrt(5/6) |beta|, the Hertz law's
+  double mu = 0.0;
+  double kt_over_kn = 0.0; // 8 G* / (2 E*): the ratio of the tangent stiffnesses
+
+  bool operator==(const MindlinTangential&) const = default;
+
+  template <bool kEnergies>
+  void add(const ContactGeometry& g, double bound, State& s, double dt, ContactResult& out) const {
+    const double k_t = 8.0 * gstar * std::sqrt(g.pair.r_eff * std::max(g.overlap, 0.0));
+    if (!(k_t > 0.0)) { // no contact area: no tangential force, no history
+      s.xi.setZero();
+      return;
+    }
+    const double eta_t = damping_factor * std::sqrt(k_t * g.pair.m_eff);
+    coulomb_spring_dashpot<kEnergies>(g, k_t, eta_t, mu, bound, s, dt, out);
+  }
+  double frequency_ratio(const PairProperties&) const { return std::sqrt(3.5 * kt_over_kn); }
+};
+static_assert(TangentialContactLaw<MindlinTangential>);
+
+// 1/G* for two bodies; a rigid partner (E = infinity) drops its term.
+inline double effective_shear_modulus(double e1, double nu1, double e2, double nu2) {
+  const auto term = [](double e, double nu) {
+    return std::isinf(e) ? 0.0 : (2.0 - nu) * 2.0 * (1.0 + nu) / e;
+  };
+  return 1.0 / (term(e1, nu1) + term(e2, nu2));
+}
+
+} // namespace vdem

@@ -1,0 +1,615 @@
+// Friction and rotation (contact/tangential.hpp): the conventions of the tangential laws, each
+// tested so that the alternative choice fails (the cap on spring + dashpot, the history rotated
+// into the new tangent plane at its length, the Coulomb bound with a pulling dashpot, the lever
+// arm), and the dynamics they give against closed forms of rigid-body mechanics: slip then roll
+// (MFIX DEM04), sliding-throughout oblique impacts, rolling without slip, the conservation of
+// momentum and angular momentum, energy that never grows, walls as infinitely heavy spheres, and
+// the three neighbour searches giving the same trajectory to the last bit.
+#include "contact/tangential.hpp"
+#include "io/scene_yaml.hpp"
+#include "scene/contact_models.hpp"
+#include "scene/stability.hpp"
+#include "simulation/simulation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <string>
+#include <vector>
+
+using namespace vdem;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+PairProperties wall_pair(double m, double r) {
+  return {m, r, 0, 0};
+}
+
+// A contact of a sphere of mass m, radius r on a wall of normal n at overlap delta, with the
+// given relative velocity at the contact point.
+ContactGeometry wall_contact(const Vec3& n, double delta, const Vec3& v, double m, double r) {
+  ContactGeometry g;
+  g.normal = n;
+  g.overlap = delta;
+  g.relative_velocity = v;
+  g.lever_i = r - 0.5 * delta;
+  g.pair = wall_pair(m, r);
+  return g;
+}
+
+// The end state of a run of a scene, and the integrals an observer took along it.
+struct Outcome {
+  Particles p;
+  double time = 0.0;                             // s, where the run ended
+  double tangential_impulse_of_attraction = 0.0; // |sum of min(F_n, 0) dt|, on particle 0
+  double normal_impulse = 0.0;                   // sum of F_n dt on particle 0
+};
+
+// Runs the scene to end_time; `n` is the wall normal for the impulse sums (zero: none).
+Outcome run_scene(const Scene& s, const Vec3& n = Vec3::Zero()) {
+  Simulation sim = compose(s);
+  Outcome o;
+  std::visit(
+      [&](auto& e) {
+        e.run(s.end_time, [&](const auto& eng) {
+          if (n != Vec3::Zero()) {
+            const double fn = eng.particles().force[0].dot(n);
+            o.normal_impulse += fn * eng.dt();
+            o.tangential_impulse_of_attraction += std::min(fn, 0.0) * eng.dt();
+          }
+          return true;
+        });
+        o.p = e.particles();
+        o.time = e.time();
+      },
+      sim);
+  o.tangential_impulse_of_attraction = std::abs(o.tangential_impulse_of_attraction);
+  return o;
+}
+
+double rotational_energy(const Particles& p) {
+  double e = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    e += 0.5 * p.angular_velocity[i].squaredNorm() / p.inv_inertia[i];
+  return e;
+}
+double translational_energy(const Particles& p) {
+  double e = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    e += 0.5 * p.mass[i] * p.velocity[i].squaredNorm();
+  return e;
+}
+
+// A unit vector orthogonal to n.
+Vec3 tangent_of(const Vec3& n) {
+  return n.unitOrthogonal();
+}
+
+// One sphere and one wall through the origin with normal n, gravity g along -n (or none), and a
+// linear or Mindlin friction law.
+Scene sphere_on_wall(const Vec3& n, double g, const std::string& law, double mu, double e_n,
+                     EndOfContact end) {
+  Scene s;
+  s.source = "test";
+  s.gravity = -g * n;
+  s.materials = {{"glass", 2500.0, 7.0e10, 0.25, std::nullopt, std::nullopt}};
+  s.walls = {{Vec3::Zero(), n, "floor"}};
+  s.contact.e_n = e_n;
+  s.contact.end_of_contact = end;
+  s.contact.tangential.friction = mu;
+  if (law == "mindlin") {
+    s.contact.law = NormalLaw::Hertz;
+    s.contact.tangential.law = TangentialLaw::Mindlin;
+  } else {
+    s.contact.k_n = 1e5;
+    s.contact.tangential.law = TangentialLaw::Linear;
+    s.contact.tangential.k_t_ratio = 2.0 / 7.0;
+  }
+  s.integrator = IntegratorKind::VelocityVerlet;
+  s.allow_initial_overlap = true;
+  s.threads = 1;
+  return s;
+}
+
+} // namespace
+
+// --- The law's conventions ----------------------------------------------------------------
+
+TEST(TangentialLaw, SlidingForceIsTheCapOnSpringPlusDashpot) {
+  // A contact sliding fast with a strong tangential dashpot: |F_t| = mu F_n exactly, and the
+  // reset history makes spring + dashpot equal the capped force. Capping the spring alone and
+  // adding the dashpot after (MFIX) would give |F_t| = mu F_n + eta_t |v_t|, here 5x larger.
+  const double m = 1e-3, r = 5e-3, k_n = 1e5, delta = 1e-5, mu = 0.3;
+  const LinearSpringDashpot normal =
+      LinearSpringDashpot::from_restitution(k_n, 0.5, EndOfContact::Clamp);
+  const double eta_n = normal.eta(m);
+  const LinearTangential t{k_n, 2.0 * normal.two_zeta_sqrt_k, mu, 1.0};
+  const ContactModel<LinearSpringDashpot, LinearTangential> model{normal, t};
+  const Vec3 n = Vec3::UnitZ();
+  const Vec3 vt(2.0, 0.0, 0.0);
+  const ContactGeometry g = wall_contact(n, delta, vt, m, r);
+  decltype(model)::State st;
+  const ContactResult c = model.evaluate<false>(g, st, 1e-6);
+  const TangentialHistory& h = st.tangential;
+  const double fn = c.force.dot(n);
+  ASSERT_NEAR(fn, k_n * delta, 1e-12); // no normal rate: the spring alone
+  const Vec3 ft = c.force - fn * n;
+  EXPECT_NEAR(ft.norm(), mu * fn, 1e-15 * fn);
+  EXPECT_LT(ft.dot(vt), 0.0); // against the sliding
+  const double eta_t = 2.0 * eta_n;
+  EXPECT_GT(eta_t * vt.norm(), 4.0 * mu * fn); // the alternative would be far off
+  const Vec3 spring_plus_dashpot = -k_n * h.xi - eta_t * vt;
+  EXPECT_LE((spring_plus_dashpot - ft).norm(), 1e-12 * ft.norm());
+}
+
+TEST(TangentialLaw, HistoryTurnsWithTheNormalKeepingItsLength) {
+  // A stuck contact whose normal turns by 10 degrees with no sliding: the history is carried
+  // into the new tangent plane at its former length (projection alone would shorten it by
+  // cos 10 deg = 0.985, and keeping it as it was would leave a normal component).
+  const double m = 1e-3, r = 5e-3, k_n = 1e5;
+  const LinearTangential t{k_n, 0.0, 10.0, 1.0};
+  TangentialHistory h;
+  h.xi = Vec3(2e-7, 1e-7, 0.0);
+  const double before = h.xi.norm();
+  const double a = 10.0 * kPi / 180.0;
+  const Vec3 n(std::sin(a), 0.0, std::cos(a));
+  ContactResult out;
+  t.add<false>(wall_contact(n, 1e-5, Vec3::Zero(), m, r), 1.0, h, 1e-6, out);
+  EXPECT_NEAR(h.xi.dot(n), 0.0, 1e-22);
+  EXPECT_NEAR(h.xi.norm(), before, 1e-15 * before);
+  EXPECT_LE((out.force + k_n * h.xi).norm(), 1e-12 * out.force.norm());
+}
+
+TEST(TangentialLaw, CoulombBoundWithAPullingDashpotIsTheSpringAlone) {
+  // The end of a pulling contact: the dashpot makes the normal force attractive. With `pull`
+  // the limit sees the spring's k_n delta (> 0), with `clamp` the force itself, held at zero.
+  const double m = 1e-3, r = 5e-3, k_n = 1e5, delta = 1e-6, mu = 0.3;
+  const Vec3 n = Vec3::UnitZ();
+  const Vec3 v(1.0, 0.0, 0.5); // separating at 0.5 m/s while sliding at 1 m/s
+  for (EndOfContact end : {EndOfContact::Pull, EndOfContact::Clamp}) {
+    const LinearSpringDashpot normal = LinearSpringDashpot::from_restitution(k_n, 0.3, end);
+    const ContactModel<LinearSpringDashpot, LinearTangential> model{
+        normal, LinearTangential{k_n, 0.0, mu, 1.0}};
+    const ContactGeometry g = wall_contact(n, delta, v, m, r);
+    ASSERT_LT(normal.unclamped_force(delta, g.normal_rate(), g.pair), 0.0);
+    typename decltype(model)::State h;
+    const ContactResult c = model.evaluate<false>(g, h, 1e-6);
+    const double ft = (c.force - c.force.dot(n) * n).norm();
+    if (end == EndOfContact::Pull)
+      EXPECT_NEAR(ft, mu * k_n * delta, 1e-15);
+    else
+      EXPECT_EQ(ft, 0.0);
+  }
+}
+
+TEST(TangentialLaw, TorquesActAtTheContactPointOfUnequalSpheres) {
+  // Spheres of radii 1 and 3 mm at overlap 0.1 mm: the force acts r - delta/2 from each centre,
+  // torque_i = (-l_i n) x F_t and torque_j = (l_j n) x (-F_t), whose ratio is l_i / l_j.
+  const double ri = 1e-3, rj = 3e-3, delta = 1e-4;
+  const Vec3 n = Vec3(1.0, 2.0, 2.0) / 3.0;
+  ContactGeometry g;
+  g.normal = n;
+  g.overlap = delta;
+  g.relative_velocity = Vec3(0.3, -0.2, 0.05);
+  g.lever_i = ri - 0.5 * delta;
+  g.lever_j = rj - 0.5 * delta;
+  g.pair = {1e-5, ri * rj / (ri + rj), 0, 0};
+  const LinearTangential t{1e4, 0.0, 1.0, 1.0};
+  TangentialHistory h;
+  ContactResult out;
+  t.add<false>(g, 100.0, h, 1e-6, out);
+  ASSERT_GT(out.force.norm(), 0.0);
+  EXPECT_NEAR(out.force.dot(n), 0.0, 1e-18);
+  const Vec3 ti = (-g.lever_i * n).cross(out.force), tj = (g.lever_j * n).cross(-out.force);
+  EXPECT_LE((out.torque_i - ti).norm(), 1e-15 * ti.norm());
+  EXPECT_LE((out.torque_j - tj).norm(), 1e-15 * tj.norm());
+}
+
+TEST(TangentialLaw, MindlinStiffnessIsEightGStarA) {
+  // k_t = 8 G* sqrt(R* delta), G* from the moduli: a small displacement in one step of a
+  // sticking contact gives F_t = -k_t v_t dt.
+  const double e = 7e10, nu = 0.25, r = 5e-3, delta = 2e-6, m = 1e-3;
+  const double gstar = effective_shear_modulus(e, nu, e, nu);
+  EXPECT_NEAR(gstar, 1.0 / (2.0 * (2.0 - nu) * 2.0 * (1.0 + nu) / e), 1e-6);
+  const MindlinTangential t{gstar, 0.0, 1.0, 1.0};
+  ContactGeometry g = wall_contact(Vec3::UnitZ(), delta, Vec3(1e-3, 0, 0), m, r);
+  g.pair.r_eff = r / 2.0;
+  TangentialHistory h;
+  ContactResult out;
+  const double dt = 1e-7;
+  t.add<false>(g, 1e3, h, dt, out);
+  const double k_t = 8.0 * gstar * std::sqrt(r / 2.0 * delta);
+  EXPECT_NEAR(out.force.x(), -k_t * 1e-3 * dt, 1e-12 * k_t * 1e-3 * dt);
+}
+
+// --- Dynamics against closed forms ---------------------------------------------------------
+
+TEST(Friction, SlipThenRollOnAFloorOfAnyOrientation) {
+  // MFIX DEM04's closed form: a sphere set sliding at u0 without spin decelerates at mu g while
+  // friction's torque mu m g l (lever l = r - delta/2) spins it up, until it rolls at
+  // t_s = u0 / (mu g (1 + 2.5 l^2/r^2)) (2 u0 / (7 mu g) for l = r), then at 5 u0 / 7. The floor
+  // is tilted (any orientation must do), gravity along its normal; the sphere starts at its
+  // resting overlap, so the normal force stays m g.
+  const Vec3 n = Vec3(0.3, -0.5, 0.8).normalized();
+  const double g = 9.81, u0 = 0.1, mu = 0.4, r = 5e-4, rho = 1e4, k = 1e4;
+  const double m = rho * 4.0 / 3.0 * kPi * r * r * r;
+  const double delta = m * g / k, l = r - 0.5 * delta, lam = l * l / (r * r);
+  const double ts = u0 / (mu * g * (1.0 + 2.5 * lam));
+  // Once it sticks, the tangential spring (undamped: e = 1 gives eta_n = 0) oscillates with the
+  // energy it held at the limit, (mu m g)^2 / (2 k_t), in the sticking mode of frequency
+  // omega_t = sqrt(3.5 k_t / m): the centre's speed then swings by at most mu g / omega_t
+  // (4.8e-5 m/s here), the slip by mu g sqrt(3.5 m / k_t) (1.7e-4 m/s).
+  const double omega_t = std::sqrt(3.5 * k / m);
+  const double dv_stick = mu * g / omega_t, slip_stick = mu * g * std::sqrt(3.5 * m / k);
+  const Vec3 t = tangent_of(n);
+  for (IntegratorKind integ : {IntegratorKind::VelocityVerlet, IntegratorKind::SymplecticEuler,
+                               IntegratorKind::AdamsBashforthMfix}) {
+    Scene s = sphere_on_wall(n, g, "linear", mu, 1.0, EndOfContact::Pull);
+    s.materials[0].density = rho;
+    s.contact.k_n = k;
+    s.contact.tangential.k_t_ratio = 1.0;
+    s.integrator = integ;
+    s.particles = {{(r - delta) * n, u0 * t, r, 0}};
+    s.time_step.value = 1e-6;
+    for (double frac : {0.5, 3.0}) { // sliding, then rolling
+      s.end_time = frac * ts;
+      const Outcome o = run_scene(s);
+      const Vec3 v = o.p.velocity[0], w = o.p.angular_velocity[0];
+      const double slip = (v + w.cross(-l * n)).dot(t);
+      if (frac < 1.0) {
+        // Constant forces while sliding: every scheme is exact up to rounding and the step
+        // the run ends on (within dt of end_time: mu g dt = 4e-6 m/s).
+        EXPECT_NEAR(v.dot(t), u0 - mu * g * o.time, 1e-7) << to_string(integ);
+        // The spin about n x t (rolling forward), 2.5 mu g l t / r^2.
+        EXPECT_NEAR(w.dot(n.cross(t)), 2.5 * mu * g * l * o.time / (r * r), 1e-7 / r)
+            << to_string(integ);
+        EXPECT_NEAR(slip, u0 - mu * g * (1.0 + 2.5 * lam) * o.time, 2e-7) << to_string(integ);
+      } else {
+        EXPECT_NEAR(v.dot(t), 2.5 * lam / (1.0 + 2.5 * lam) * u0, 2.0 * dv_stick)
+            << to_string(integ);
+        EXPECT_NEAR(std::abs(v.dot(t) - 5.0 * u0 / 7.0), 0.0, 2.0 * dv_stick);
+        EXPECT_LE(std::abs(slip), 2.0 * slip_stick) << to_string(integ);
+      }
+      EXPECT_NEAR(v.dot(n), 0.0, 1e-9) << to_string(integ);
+    }
+  }
+}
+
+TEST(Friction, RollingSphereKeepsItsSpeedAndTheSpinSignMatters) {
+  // A sphere rolling without slip (v = w l along the floor) feels no friction and keeps its
+  // speed; the same spin reversed slips at 2 v and is braked. A wrong sign of the spin term
+  // in the contact's relative velocity (a bug peer codes shipped) swaps the two.
+  const Vec3 n = Vec3(-0.2, 0.1, 1.0).normalized();
+  const double g = 9.81, u = 0.2, r = 5e-3, k = 1e5;
+  for (double sign : {1.0, -1.0}) {
+    Scene s = sphere_on_wall(n, g, "linear", 0.3, 1.0, EndOfContact::Pull);
+    s.contact.k_n = k;
+    const double m = 2500.0 * 4.0 / 3.0 * kPi * r * r * r;
+    const double delta = m * g / k, l = r - 0.5 * delta;
+    const Vec3 t = tangent_of(n);
+    ParticleSpec p{(r - delta) * n, u * t, r, 0};
+    p.angular_velocity = sign * (u / l) * n.cross(t);
+    s.particles = {p};
+    s.time_step.value = 1e-6;
+    s.end_time = 0.01;
+    const Outcome o = run_scene(s);
+    if (sign > 0)
+      EXPECT_NEAR(o.p.velocity[0].dot(t), u, 1e-12) << "rolling";
+    else // sliding at 2u: braked by mu g over the whole run, 0.029 m/s
+      EXPECT_NEAR(o.p.velocity[0].dot(t), u - 0.3 * g * o.time, 1e-7) << "slipping";
+  }
+}
+
+namespace {
+
+// A sphere (radius 2.5 mm, density 2500) hitting a wall of normal n at 3.9 m/s and angle theta
+// from the normal, without gravity, starting just out of contact, for a few collision times.
+// LSD k_n = 1e5 N/m: t_c = 1.3e-4 s, the step t_c / 300; Hertz (glass on a rigid wall): t_c
+// about 1e-5 s, the step 2e-8 s.
+Scene oblique_impact(const std::string& law, double theta, double mu, double e_n,
+                     EndOfContact end) {
+  const Vec3 n = Vec3(0.2, 0.9, -0.3).normalized();
+  Scene s = sphere_on_wall(n, 0.0, law, mu, e_n, end);
+  const double r = 2.5e-3, v = 3.9;
+  const Vec3 t = tangent_of(n);
+  const Vec3 vel = v * (std::sin(theta) * t - std::cos(theta) * n);
+  s.allow_initial_overlap = false;
+  s.particles = {{1.0001 * r * n, vel, r, 0}};
+  s.time_step.value = law == "mindlin" ? 2e-8 : 4e-7;
+  s.end_time = law == "mindlin" ? 3e-5 : 4e-4;
+  return s;
+}
+
+} // namespace
+
+TEST(Friction, ObliqueImpactThatSlidesThroughoutFollowsRigidBodyTheory) {
+  // Sliding throughout (tan theta > 7/2 mu (1 + e)): v_t' = v_t - mu (1 + e) v_n and
+  // w' = 5/2 mu (1 + e) v_n / r, for any normal law, where e is the impact's own restitution.
+  const double mu = 0.1, theta = 60.0 * kPi / 180.0, e_n = 0.5;
+  for (EndOfContact end : {EndOfContact::Pull, EndOfContact::Clamp}) {
+    const char* name = end == EndOfContact::Pull ? "pull" : "clamp";
+    Scene s = oblique_impact("linear", theta, mu, e_n, end);
+    s.time_step.value = 4e-9; // t_c / 30,000
+    const Vec3 n = s.walls[0].normal, t = tangent_of(n);
+    const double vn = -s.particles[0].velocity.dot(n), vt = s.particles[0].velocity.dot(t);
+    const Outcome o = run_scene(s, n);
+    const double m = o.p.mass[0];
+    const Vec3 v = o.p.velocity[0];
+    ASSERT_GT(v.dot(n), 0.0) << "the impact has ended";
+    const double e = v.dot(n) / vn;
+    EXPECT_NEAR(o.normal_impulse, m * (1.0 + e) * vn, 1e-9 * m * vn);
+    const double dvt_rigid = mu * (1.0 + e) * vn;
+    const double dvt = vt - v.dot(t);
+    const LinearSpringDashpot law = LinearSpringDashpot::from_restitution(s.contact.k_n, e_n, end);
+    const double eta = law.eta(m), k_t = s.contact.tangential.k_t_ratio * s.contact.k_n;
+    const double vs = vt; // no spin before: the slip is v_t
+    if (end == EndOfContact::Pull) {
+      // The Coulomb bound is the spring's k_n delta, whose impulse is the normal impulse but for
+      // the dashpot's c delta' over the two steps that cut the contact's start and end: at most
+      // 2 eta v_n dt, the allowance. Bounding by max(F_n, 0) would add mu times the attractive
+      // tail's impulse, required to be 20x larger.
+      const double tol = mu * 2.0 * eta * vn * s.time_step.value / m;
+      EXPECT_NEAR(dvt, dvt_rigid, tol) << name;
+      EXPECT_GT(mu * o.tangential_impulse_of_attraction / m, 20.0 * tol);
+    } else {
+      // Clamped, the normal force jumps to eta v_n at first touch while the spring starts from
+      // zero: the contact sticks until k_t v_s t* = mu eta v_n, losing about mu eta v_n t* / 2 of
+      // tangential impulse (1.2 % here); the rest slides as the theory says. 20 % of the loss
+      // allows for the cap's growth over t* (k_n v_n t* against eta v_n: 8 %).
+      const double tstar = mu * eta * vn / (k_t * vs);
+      const double loss = 0.5 * mu * eta * vn * tstar / m;
+      EXPECT_LT(dvt, dvt_rigid) << name;
+      EXPECT_NEAR(dvt_rigid - dvt, loss, 0.2 * loss) << name;
+    }
+    // The spin: 5/2 of the change in v_t over r, times the mean lever (r - delta/2) / r, which
+    // is above 1 - delta_max / (2 r) (delta_max = 6e-5 m here: 1.2 %).
+    const double w_rigid = 2.5 * dvt / o.p.radius[0];
+    const double w = o.p.angular_velocity[0].dot(n.cross(t));
+    EXPECT_LT(w, w_rigid) << name;
+    EXPECT_GT(w, w_rigid * (1.0 - 0.012)) << name;
+  }
+}
+
+TEST(Friction, EnergyNeverGrowsInAnObliqueImpactAtAnyAngle) {
+  // Elastic normal law (e = 1): the tangential spring stores and returns energy and sliding
+  // dissipates it, so translational + rotational energy after the impact is at most what it was.
+  // One code gained 34 % near 76 degrees; every degree from 1 to 89 is run, for both laws and
+  // a stiff and a soft tangential spring. The allowance 1e-6 is far above velocity Verlet's
+  // energy error at these steps (below 1e-8 measured) and far below any real injection.
+  for (const std::string law : {"linear", "mindlin"})
+    for (double kt : {1.0, 2.0 / 7.0}) {
+      if (law == "mindlin" && kt != 1.0)
+        continue; // Mindlin's stiffness comes from the moduli
+      for (int deg = 1; deg <= 89; ++deg) {
+        Scene s = oblique_impact(law, deg * kPi / 180.0, 0.5, 1.0, EndOfContact::Pull);
+        s.contact.tangential.k_t_ratio = kt;
+        Particles p0 = make_particles(s);
+        const double e0 = translational_energy(p0);
+        const Outcome o = run_scene(s);
+        ASSERT_GT(o.p.velocity[0].dot(s.walls[0].normal), 0.0) << deg << " deg: not rebounded";
+        const double e1 = translational_energy(o.p) + rotational_energy(o.p);
+        EXPECT_LE(e1, e0 * (1.0 + 1e-6)) << law << " k_t/k_n " << kt << " at " << deg << " deg";
+      }
+    }
+}
+
+TEST(Friction, WallIsAnInfinitelyLargeAndHeavySphere) {
+  // The same impact on the wall and on a sphere 1e8 times larger (so its surface is flat to
+  // 2e-9 rad over the contact) and 1e24 times heavier, with the wall given the sphere's moduli:
+  // the pair law and the wall law must then agree. What separates them: the pair's overlap is
+  // computed from centres 2.5e5 m apart (a rounding of 5e-11 m against overlaps of 1e-5 m and
+  // more): 1e-5 relative is the allowance.
+  for (const std::string law : {"linear", "mindlin"}) {
+    Scene wall = oblique_impact(law, 40.0 * kPi / 180.0, 0.3, 0.7, EndOfContact::Clamp);
+    wall.contact.wall_youngs_modulus = wall.materials[0].youngs_modulus;
+    wall.contact.wall_poisson_ratio = wall.materials[0].poisson_ratio;
+    wall.particles[0].angular_velocity = Vec3(50.0, -20.0, 10.0);
+    Scene pair = wall;
+    const Vec3 n = wall.walls[0].normal;
+    const double big = 1e8 * wall.particles[0].radius;
+    pair.walls.clear();
+    pair.particles.push_back({-big * n, Vec3::Zero(), big, 0});
+    pair.neighbor_search.method = NeighborMethod::AllPairs;
+    const Outcome a = run_scene(wall), b = run_scene(pair);
+    const double v = a.p.velocity[0].norm(), w = a.p.angular_velocity[0].norm();
+    EXPECT_LE((a.p.velocity[0] - b.p.velocity[0]).norm(), 1e-5 * v) << law;
+    EXPECT_LE((a.p.angular_velocity[0] - b.p.angular_velocity[0]).norm(), 1e-5 * w) << law;
+    EXPECT_GT((a.p.angular_velocity[0] - wall.particles[0].angular_velocity).norm(), 0.1 * w)
+        << "friction acted";
+  }
+}
+
+TEST(Friction, UnequalSpheresConserveMomentumAndAngularMomentum) {
+  // Two spheres of radii 2 and 5 mm and different materials, spinning, meet obliquely: forces
+  // are equal and opposite and act at one point, so linear momentum and angular momentum about
+  // the origin (sum of m x cross v + I w) are conserved to rounding over the whole collision.
+  for (const std::string law : {"linear", "mindlin"}) {
+    Scene s = sphere_on_wall(Vec3::UnitZ(), 0.0, law, 0.4, 0.6, EndOfContact::Pull);
+    s.walls.clear();
+    s.materials.push_back({"steel", 7800.0, 2.0e11, 0.3, std::nullopt, std::nullopt});
+    ParticleSpec a{Vec3(0.0, 0.0, 0.0), Vec3(1.0, 0.3, 0.0), 2e-3, 0};
+    ParticleSpec b{7.02e-3 * Vec3(7.1, 1.5, 0.4).normalized(), Vec3(-0.5, 0.0, 0.1), 5e-3, 1};
+    a.angular_velocity = Vec3(100.0, -40.0, 300.0);
+    b.angular_velocity = Vec3(-20.0, 60.0, 0.0);
+    s.particles = {a, b};
+    s.neighbor_search.method = NeighborMethod::AllPairs;
+    s.time_step.value = law == "mindlin" ? 1e-8 : 2e-7;
+    s.end_time = law == "mindlin" ? 6e-5 : 4e-4;
+    const auto sums = [](const Particles& p) {
+      Vec3 lin = Vec3::Zero(), ang = Vec3::Zero();
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        lin += p.mass[i] * p.velocity[i];
+        ang += p.mass[i] * p.position[i].cross(p.velocity[i]) +
+               p.angular_velocity[i] / p.inv_inertia[i];
+      }
+      return std::pair(lin, ang);
+    };
+    Simulation sim = compose(s);
+    std::visit(
+        [&](auto& e) {
+          const auto [lin0, ang0] = sums(e.particles());
+          bool touched = false;
+          e.run(s.end_time, [&](const auto& eng) {
+            touched = touched || eng.particles().contacts[0] > 0;
+            const auto [lin, ang] = sums(eng.particles());
+            EXPECT_LE((lin - lin0).norm(), 1e-14 * lin0.norm()) << law;
+            EXPECT_LE((ang - ang0).norm(), 1e-12 * ang0.norm()) << law;
+            return !HasFailure();
+          });
+          EXPECT_TRUE(touched) << law;
+          EXPECT_GT((e.particles().angular_velocity[0] - a.angular_velocity).norm(), 1.0) << law;
+        },
+        sim);
+  }
+}
+
+namespace {
+
+// A box of spheres of two sizes, falling and colliding with friction.
+Scene frictional_box(NeighborMethod method) {
+  Scene s = sphere_on_wall(Vec3::UnitZ(), 9.81, "linear", 0.5, 0.5, EndOfContact::Clamp);
+  const auto box = make_box(Vec3::Zero(), Vec3(0.02, 0.02, 0.04));
+  s.walls.assign(box.begin(), box.end());
+  s.contact.tangential.damping = 0.5;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j)
+      for (int k = 0; k < 4; ++k) {
+        const double r = (i + j + k) % 2 ? 1.2e-3 : 0.9e-3;
+        ParticleSpec p{
+            Vec3(2e-3 + 3e-3 * i + 2e-4 * u(rng), 2e-3 + 3e-3 * j + 2e-4 * u(rng), 2e-3 + 3e-3 * k),
+            0.2 * Vec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5), r, 0};
+        p.angular_velocity = 100.0 * Vec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5);
+        s.particles.push_back(p);
+      }
+  s.neighbor_search.method = method;
+  s.neighbor_search.skin = 3e-4;
+  s.allow_initial_overlap = false;
+  s.time_step.value = 5e-6;
+  s.end_time = 0.08; // 16,000 steps: the bed lands and many contacts start and end
+  return s;
+}
+
+} // namespace
+
+TEST(Friction, TheThreeSearchesGiveTheSameTrajectoryToTheLastBit) {
+  // History keyed by particle ids survives the Verlet list's rebuilds, the cell list's list of
+  // every step and the all-pairs list alike: the trajectories agree bit for bit.
+  const Outcome ref = run_scene(frictional_box(NeighborMethod::AllPairs));
+  int touching = 0;
+  for (int c : ref.p.contacts)
+    touching += c;
+  EXPECT_GT(touching, 50); // the bed has landed, with many contacts
+  for (NeighborMethod m : {NeighborMethod::CellList, NeighborMethod::VerletList}) {
+    const Outcome o = run_scene(frictional_box(m));
+    for (std::size_t i = 0; i < ref.p.size(); ++i) {
+      ASSERT_EQ(o.p.position[i], ref.p.position[i]) << "particle " << i;
+      ASSERT_EQ(o.p.angular_velocity[i], ref.p.angular_velocity[i]) << "particle " << i;
+    }
+  }
+}
+
+TEST(Friction, StepCheckIncludesTheTangentialMode) {
+  // Sticking, a sphere on a wall oscillates tangentially at sqrt(3.5 k_t / m) against the
+  // normal sqrt(k_n / m): with k_t = k_n a step at 1.5 / omega_n is stable for the normal mode
+  // of velocity Verlet (limit 2) but not for the tangential one (1.5 sqrt(3.5) = 2.8).
+  Scene s = sphere_on_wall(Vec3::UnitZ(), 9.81, "linear", 0.5, 1.0, EndOfContact::Pull);
+  s.contact.tangential.k_t_ratio = 1.0;
+  s.particles = {{Vec3(0, 0, 0.01), Vec3::Zero(), 2.5e-3, 0}};
+  s.end_time = 1.0;
+  const double m = 2500.0 * 4.0 / 3.0 * kPi * std::pow(2.5e-3, 3);
+  s.time_step.value = 1.5 / std::sqrt(s.contact.k_n / m);
+  const StepAssessment with = assess_time_step(s);
+  EXPECT_FALSE(with.stable());
+  EXPECT_NEAR(with.omega0, std::sqrt(3.5 * s.contact.k_n / m), 1e-9 * with.omega0);
+  s.contact.tangential.law = TangentialLaw::None;
+  EXPECT_TRUE(assess_time_step(s).stable());
+}
+
+TEST(Friction, SceneKeysAreValidated) {
+  const std::string head =
+      R"(materials: [{name: a, density: 2500, youngs_modulus: 1e9, poisson_ratio: 0.3}]
+particles: [{position: [0, 0, 0], radius: 0.01, material: a}]
+integrator: velocity_verlet
+time_step: {value: 1.0e-5}
+end_time: 0.01
+)";
+  struct Bad {
+    const char* contact;
+    const char* key;
+    const char* says;
+  };
+  const std::vector<Bad> bad = {
+      {"{k_n: 1e5, e_n: 0.9, tangential: {law: linear, k_t_ratio: 1, friction: -0.1}}",
+       "contact.tangential.friction", ">= 0"},
+      {"{k_n: 1e5, e_n: 0.9, tangential: {law: linear, friction: 0.3}}", "contact.tangential",
+       "k_t_ratio"},
+      {"{k_n: 1e5, e_n: 0.9, tangential: {law: linear, k_t: 1, k_t_ratio: 1, friction: 0.3}}",
+       "contact.tangential.k_t_ratio", "not both"},
+      {"{k_n: 1e5, e_n: 0.9, tangential: {law: mindlin, friction: 0.3}}", "contact.tangential.law",
+       "hertz"},
+      {"{law: hertz, e_n: 0.9, tangential: {law: linear, k_t: 1, friction: 0.3}}",
+       "contact.tangential.law", "mindlin"},
+      {"{k_n: 1e5, e_n: 0.9, tangential: {law: coulomb, friction: 0.3}}", "contact.tangential.law",
+       "unknown law 'coulomb'"},
+      {"{k_n: 1e5, e_n: 0.9, tangential: {law: linear, k_t_ratio: 1}}",
+       "contact.tangential.friction", "missing"},
+      {"{k_n: 1e5, e_n: 0.9, tangential: {law: linear, k_t_ratio: 1, friction: 0.3, damping: -1}}",
+       "contact.tangential.damping", ">= 0"},
+      {"{law: hertz, e_n: 0.9, tangential: {law: mindlin, friction: 0.3, k_t: 4}}",
+       "contact.tangential.k_t", "unknown key"},
+  };
+  for (const Bad& b : bad) {
+    const std::string text = head + "contact: " + b.contact + "\n";
+    try {
+      parse_scene(text, "friction.yaml");
+      ADD_FAILURE() << "accepted: " << b.contact;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.key(), b.key) << e.what();
+      EXPECT_NE(std::string(e.what()).find(b.says), std::string::npos) << e.what();
+    }
+  }
+  // A spin without a law that exerts torques is refused; with one it is accepted.
+  const std::string spin = R"(materials: [{name: a, density: 2500}]
+particles: [{position: [0, 0, 0], radius: 0.01, material: a, angular_velocity: [0, 0, 5]}]
+integrator: velocity_verlet
+time_step: {value: 1.0e-5}
+end_time: 0.01
+)";
+  try {
+    parse_scene(spin + "contact: {k_n: 1e5, e_n: 0.9}\n", "spin.yaml");
+    ADD_FAILURE() << "a spin without friction was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "particles[0].angular_velocity") << e.what();
+  }
+  const Scene ok = parse_scene(
+      spin +
+          "contact: {k_n: 1e5, e_n: 0.9, tangential: {law: linear, k_t_ratio: 0.5, friction: 0.2, "
+          "friction_wall: 0.7, damping: 0.25}}\n",
+      "spin.yaml");
+  EXPECT_EQ(ok.particles[0].angular_velocity, Vec3(0, 0, 5));
+  EXPECT_EQ(ok.contact.tangential.law, TangentialLaw::Linear);
+  EXPECT_EQ(ok.contact.tangential.k_t_ratio, 0.5);
+  EXPECT_EQ(ok.contact.tangential.friction, 0.2);
+  EXPECT_EQ(ok.contact.tangential.wall_friction(), 0.7);
+  EXPECT_EQ(ok.contact.tangential.damping, 0.25);
+}
+
+TEST(Friction, EventRk4IsRefusedWithFrictionUntilItCarriesHistory) {
+  Scene s = sphere_on_wall(Vec3::UnitZ(), 9.81, "linear", 0.5, 1.0, EndOfContact::Pull);
+  s.particles = {{Vec3(0, 0, 0.01), Vec3::Zero(), 2.5e-3, 0}};
+  s.integrator = IntegratorKind::EventRk4;
+  s.time_step.value = 1e-6;
+  s.end_time = 1e-3;
+  try {
+    compose(s);
+    ADD_FAILURE() << "event_rk4 with friction was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "integrator");
+  }
+}

@@ -3,6 +3,7 @@ include(GoogleTest)
 
 add_executable(vdem_unit_tests
   test_analytic.cpp
+  test_analytic_friction.cpp
   test_case_config.cpp
   test_checks.cpp
   test_contact_history.cpp

@@ -63,6 +63,7 @@ Registry make_registry(const std::string& data_root) {
 add_library(vdem_verification
   analytic/bounce.cpp
   analytic/normal_impact.cpp
+  analytic/oblique_impact.cpp
   analytic/settling_sphere.cpp
   analytic/stacked_particles.cpp
   harness/case_config.cpp

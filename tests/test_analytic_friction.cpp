@@ -10,7 +10,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <stdexcept>
 #include <vector>
 
 using namespace vdem;
@@ -153,6 +155,16 @@ TEST(ObliqueImpactRk4, StickAtFirstTouchIsTheIntegrationsFirstPhase) {
       EXPECT_EQ(integrate_oblique_impact(c, kSphere, wall(), in, kSteps).sticks_first, predicted)
           << name(c) << " " << f;
     }
+  }
+  // With pull a tangential dashpot's jump at first touch is taken up by the reset of xi at once:
+  // the springs still decide.
+  ObliqueContact damped = linear_contact(0.5);
+  damped.tangential_damping = 50.0;
+  for (double f : {0.99, 1.01}) {
+    const Incidence in{kSpeed, kSpeed * damped.mu * damped.k_n / damped.k_t * f};
+    EXPECT_EQ(sticks_at_first_touch(damped, kSphere, wall(), in), f < 1.0) << f;
+    EXPECT_EQ(integrate_oblique_impact(damped, kSphere, wall(), in, kSteps).sticks_first, f < 1.0)
+        << f;
   }
   // Clamped with a normal dashpot, F_b starts at eta_n v_n while the spring starts at zero: it
   // sticks at any angle unless a tangential dashpot outgrows it.
@@ -404,6 +416,43 @@ TEST(ObliqueImpactRk4, ForceDisplacementHistoryOfThorntonsFiveDegreeImpact) {
       impulse +=
           0.5 * (h[i].tangential_force + h[i - 1].tangential_force) * (h[i].time - h[i - 1].time);
     EXPECT_NEAR(impulse, r.tangential_impulse, 1e-4 * std::abs(r.tangential_impulse)) << name(c);
+  }
+}
+
+TEST(ObliqueImpactRk4, RefusesWhatItCannotIntegrate) {
+  const Incidence in = at_angle(30.0);
+  ObliqueContact c = linear_contact();
+  c.k_t = 0.0;
+  EXPECT_THROW(integrate_oblique_impact(c, kSphere, wall(), in, kSteps), std::invalid_argument);
+  EXPECT_THROW(integrate_oblique_impact(linear_contact(0.0), kSphere, wall(), in, kSteps),
+               std::invalid_argument);
+  EXPECT_THROW(integrate_oblique_impact(linear_contact(), kSphere, wall(), {-1.0, 1.0}, kSteps),
+               std::invalid_argument);
+  EXPECT_THROW(integrate_oblique_impact(linear_contact(), kSphere,
+                                        {std::numeric_limits<double>::infinity(), 1.0}, in, kSteps),
+               std::invalid_argument); // half a wall
+  EXPECT_THROW(integrate_oblique_impact(linear_contact(), wall(), kSphere, in, kSteps),
+               std::invalid_argument);
+}
+
+TEST(ObliqueImpactRk4, UnequalPairConvergesAtFourthOrderToo) {
+  // The pair's extra state (the partner's spin and lever) keeps the order: measured ratio 15.5
+  // for v_t', w1' and w2' alike (all three change with P_t).
+  const Sphere a{0.02, 0.01}, b{0.2, 0.03};
+  for (ObliqueContact c : {linear_contact(0.5), hertz_contact(0.5)}) {
+    c.k_n = 1e6;
+    c.k_t = 0.8 * c.k_n;
+    const Incidence in{2.0, 0.2, 10.0, -4.0};
+    const ObliqueOutcome x = integrate_oblique_impact(c, a, b, in, 100);
+    const ObliqueOutcome y = integrate_oblique_impact(c, a, b, in, 200);
+    const ObliqueOutcome z = integrate_oblique_impact(c, a, b, in, 400);
+    EXPECT_GE(z.mode_changes, 1) << name(c); // linear: sticks, then slips; Mindlin: slides first
+    for (double ratio : {std::abs(x.v_t - y.v_t) / std::abs(y.v_t - z.v_t),
+                         std::abs(x.w1 - y.w1) / std::abs(y.w1 - z.w1),
+                         std::abs(x.w2 - y.w2) / std::abs(y.w2 - z.w2)}) {
+      EXPECT_GT(ratio, 12.0) << name(c);
+      EXPECT_LT(ratio, 20.0) << name(c);
+    }
   }
 }
 

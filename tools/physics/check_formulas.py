@@ -556,5 +556,48 @@ for g, want in ((-9.81, 1.3e-4), (-9.80665, 7.2e-9)):
 rk4_amp = lambda z: abs(1 - z + z**2 / 2 - z**3 / 6 + z**4 / 24)
 check("relaxation limit, RK4", root(lambda z: 1 - rk4_amp(z) + 1e-300, 2.0, 3.0), 2.7853, rel=1e-4)
 
+print("Section 9: friction and rotation")
+# kappa = 1 + m* (r1^2/I1 + r2^2/I2) = 7/2 for any two solid spheres
+for m1, r1, m2, r2 in ((1.0, 0.01, 3.0, 0.02), (0.02, 0.01, 0.2, 0.03), (5.0, 0.1, 5.0, 0.1)):
+    ms = m1 * m2 / (m1 + m2)
+    check(f"kappa, m = {m1}, {m2}", 1 + ms * (r1**2 / (0.4 * m1 * r1**2) + r2**2 / (0.4 * m2 * r2**2)),
+          3.5, rel=1e-14)
+check("DEM05: sliding throughout above, deg", math.degrees(math.atan(3.5 * 0.092 * 2)), 32.78,
+      abs_=5e-3)
+nu9, mu9 = 0.3, 0.1
+es_over_gs = (1 / (1 - nu9**2)) / (1 / (2 * (2 - nu9) * (1 + nu9)))  # E*/G*, sphere on rigid wall
+check("stick at first touch, vdem's Mindlin (secant), deg",
+      math.degrees(math.atan(mu9 * 4 / 3 * es_over_gs / 8)), 4.63, abs_=5e-3)
+check("stick at first touch, incremental Mindlin (tangent), deg",
+      math.degrees(math.atan(mu9 * es_over_gs / 4)), 6.92, abs_=5e-3)
+kt_kn = 2 * (1 - nu9) / (2 - nu9)
+for e, want in ((1.0, 0.5821), (0.5, 0.6813)):
+    z = zeta_of(e)
+    check(f"small-angle limit cos(w_t t_c), e = {e}",
+          math.cos(math.sqrt(3.5 * kt_kn) * PI / math.sqrt(1 - z * z)), want, abs_=5e-5)
+# Impulses of the normal force over a pulling linear contact (m* = k = v = 1, closed form of
+# section 1, midpoint rule): elastic part = P_n; |F_n| and max(F_n, 0) exceed it.
+e9 = 0.5
+z = zeta_of(e9)
+wd = math.sqrt(1 - z * z)
+n9 = 200000
+h9 = PI / wd / n9
+imp = {"F": 0.0, "abs": 0.0, "pos": 0.0, "el": 0.0}
+for i in range(n9):
+    t = (i + 0.5) * h9
+    d = math.exp(-z * t) * math.sin(wd * t) / wd
+    r = math.exp(-z * t) * (math.cos(wd * t) - z * math.sin(wd * t) / wd)
+    f = d + 2 * z * r
+    imp["F"] += f * h9
+    imp["abs"] += abs(f) * h9
+    imp["pos"] += max(f, 0.0) * h9
+    imp["el"] += d * h9
+check("e = 0.5: normal impulse / (1 + e)", imp["F"] / (1 + e9), 1.0, rel=1e-9)
+check("e = 0.5: impulse of the elastic part / P_n", imp["el"] / imp["F"], 1.0, rel=1e-9)
+check("e = 0.5: impulse of |F_n| / P_n", imp["abs"] / imp["F"], 1.0670, abs_=5e-5)
+check("e = 0.5: impulse of max(F_n, 0) / P_n", imp["pos"] / imp["F"], 1.0335, abs_=5e-5)
+for mu_s, want in ((0.2, 14.56), (0.4, 7.28), (0.6, 4.85), (0.8, 3.64), (1.0, 2.91)):
+    check(f"DEM04: t_s at mu = {mu_s}, ms", 2 * 0.1 / (7 * mu_s * 9.81) * 1e3, want, abs_=5e-3)
+
 print("FAILED: " + ", ".join(failures) if failures else "all checks agree")
 raise SystemExit(1 if failures else 0)

@@ -189,10 +189,16 @@ bool sticks_at_first_touch(const ObliqueContact& c, const Sphere& a, const Spher
 ObliqueOutcome integrate_oblique_impact(const ObliqueContact& c, const Sphere& a, const Sphere& b,
                                         const Incidence& in, double steps_per_scale,
                                         std::vector<ContactSample>* history) {
+  const bool stiff = c.hertz ? c.e_star > 0.0 && c.g_star > 0.0 : c.k_n > 0.0 && c.k_t > 0.0;
+  const bool bodies = a.mass > 0.0 && a.radius > 0.0 && std::isfinite(a.mass) &&
+                      std::isfinite(a.radius) && b.mass > 0.0 && b.radius > 0.0 &&
+                      std::isfinite(b.mass) == std::isfinite(b.radius);
   if (!(in.v_n > 0.0) || !(steps_per_scale > 0.0) || !(c.e_n > 0.0 && c.e_n <= 1.0) ||
-      !(c.mu >= 0.0))
-    throw std::invalid_argument("integrate_oblique_impact: needs v_n > 0, steps_per_scale > 0, "
-                                "e_n in (0, 1] and mu >= 0");
+      !(c.mu >= 0.0) || !(c.tangential_damping >= 0.0) || !stiff || !bodies)
+    throw std::invalid_argument(
+        "integrate_oblique_impact: needs v_n > 0, steps_per_scale > 0, e_n in (0, 1], mu >= 0, "
+        "eta_t >= 0, positive stiffnesses (k_n, k_t or E*, G*), and a sphere 1 of finite positive "
+        "mass and radius against a sphere or a wall (both infinite)");
   const Model model(c, a, b);
   const bool clamp = model.clamp;
   const auto step = [&](const State& y, double h, bool sticking, int s) {

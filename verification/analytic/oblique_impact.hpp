@@ -111,9 +111,10 @@ inline MbfVariables mbf_variables(double v_n, double slip_in, double slip_out, d
 //               Mindlin: k_t = 8 G* sqrt(R* delta), eta_t = tangential_damping delta^(1/4).
 //   Coulomb: |F_t| <= mu F_b; when the trial exceeds it, F_t = mu F_b F_t/|F_t| and
 //               xi = -(F_t + eta_t v_s) / k_t.
-//   F_b: the lead's convention is the clamped normal force with clamp, the elastic part
-//        (k_n delta or K delta^(3/2)) with pull. The other two choices exist only to show
-//        that they break the impulse bound |P_t| <= mu P_n with pull.
+//   F_b: vdem's convention is the clamped normal force with clamp, the elastic part
+//        (k_n delta or K delta^(3/2)) with pull. The other two choices (|F_n|, max(F_n, 0);
+//        with clamp they equal the convention) exist only to show that they break the impulse
+//        bound |P_t| <= mu P_n with pull.
 enum class FrictionBound { Convention, AbsoluteForce, PositiveForce };
 
 struct ObliqueContact {

@@ -613,3 +613,41 @@ TEST(Friction, EventRk4IsRefusedWithFrictionUntilItCarriesHistory) {
     EXPECT_EQ(e.key(), "integrator");
   }
 }
+
+TEST(Friction, HertzStepFromAFractionOfTheFastestImpactsCollisionTime) {
+  // A Hertz (+ Mindlin) scene may take its step as a fraction of the collision time: the
+  // collision at the fastest impact the scene allows (its initial speed, spin energy and fall),
+  // the shortest one, since t_c = 2.943 delta_max / v shrinks as v^(-1/5).
+  const std::string text = R"(gravity: [0, 0, -9.81]
+materials: [{name: glass, density: 2500, youngs_modulus: 7.0e10, poisson_ratio: 0.25}]
+contact: {law: hertz, e_n: 0.9, tangential: {law: mindlin, friction: 0.3}}
+walls: [{plane: {point: [0, 0, 0], normal: [0, 0, 1]}}]
+particles: [{position: [0, 0, 0.01], velocity: [1, 0, -2], radius: 0.0025, material: glass}]
+integrator: velocity_verlet
+time_step: {fraction_of_collision_time: 0.02}
+end_time: 0.01
+)";
+  const Scene s = parse_scene(text, "hertz.yaml");
+  const double m = 2500.0 * 4.0 / 3.0 * kPi * std::pow(2.5e-3, 3);
+  const double v = std::sqrt(5.0 + 2.0 * 9.81 * (0.01 - 2.5e-3)); // speed at the floor
+  const double estar = 7.0e10 / (1.0 - 0.25 * 0.25);
+  const double dmax = std::pow(15.0 * m * v * v / (16.0 * estar * std::sqrt(2.5e-3)), 0.4);
+  const double tc = 2.0 * 0.4 * std::tgamma(0.4) * std::tgamma(0.5) / std::tgamma(0.9) * dmax / v;
+  EXPECT_NEAR(resolve_time_step(s), 0.02 * tc, 1e-12 * tc);
+  EXPECT_TRUE(assess_time_step(s).stable());
+  // Nothing moves and nothing falls: no speed to set a Hertz collision time.
+  std::string still = text;
+  const auto swap = [&](const std::string& from, const std::string& to) {
+    still.replace(still.find(from), from.size(), to);
+  };
+  swap("gravity: [0, 0, -9.81]", "gravity: [0, 0, 0]");
+  swap("velocity: [1, 0, -2]", "velocity: [0, 0, 0]");
+  try {
+    parse_scene(still, "still.yaml");
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "time_step");
+    EXPECT_NE(std::string(e.what()).find("Hertz collision time needs one"), std::string::npos)
+        << e.what();
+  }
+}

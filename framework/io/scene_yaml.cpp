@@ -580,14 +580,21 @@ void validate_scene(const Scene& s) {
     if (!s.gas->velocity.allFinite())
       r.fail("gas.velocity", "must be finite");
   }
-  if (s.time_step.kind != TimeStepSpec::Kind::Value && s.contact.law == NormalLaw::Hertz)
-    r.fail("time_step", "a Hertz contact's duration depends on the impact speed, so there is no "
-                        "fixed collision time to take a fraction of: give time_step.value");
+  if (s.time_step.kind == TimeStepSpec::Kind::MfixRule && s.contact.law == NormalLaw::Hertz)
+    r.fail("time_step", "MFIX's rule takes the linear spring-dashpot's collision time; for "
+                        "Hertz give time_step.value or fraction_of_collision_time");
   if (s.time_step.kind != TimeStepSpec::Kind::Value) {
+    // A Hertz contact's duration shrinks as the impact speed grows (as v^(-1/5)): the fraction
+    // is of the collision at the fastest impact the scene allows (reachable_speed), the
+    // shortest, so the rule errs on the safe side.
     const double dt = resolve_time_step(s);
     if (!std::isfinite(dt))
-      r.fail("time_step", "the scene has no possible contact, so no collision time to take a "
-                          "fraction of: give time_step.value");
+      r.fail("time_step",
+             s.contact.law == NormalLaw::Hertz
+                 ? "no contact of the scene can reach a speed (nothing moves and nothing falls), "
+                   "and a Hertz collision time needs one: give time_step.value"
+                 : "the scene has no possible contact, so no collision time to take a "
+                   "fraction of: give time_step.value");
   }
   check_run_length(s, resolve_time_step(s));
   if (resolve_time_step(s) >= s.end_time)

@@ -40,6 +40,8 @@ set(bad_scenes
   negative_radius "particles\\[0\\]\\.radius: must be > 0"
   negative_density "materials\\[0\\]\\.density: must be > 0"
   negative_stiffness "contact\\.k_n: must be > 0"
+  negative_friction "contact\\.tangential\\.friction: must be a finite number >= 0, got -0\\.2"
+  spin_without_friction "particles\\[0\\]\\.angular_velocity: no contact law here exerts torques"
   restitution_above_one "contact\\.e_n: must be in \\(0, 1"
   unknown_key "contact\\.friction: unknown key"
   unknown_integrator "integrator: unknown integrator 'leapfrog'"

@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <random>
 #include <string>
@@ -427,44 +428,48 @@ TEST(Friction, UnequalSpheresConserveMomentumAndAngularMomentum) {
   // Two spheres of radii 2 and 5 mm and different materials, spinning, meet obliquely: forces
   // are equal and opposite and act at one point, so linear momentum and angular momentum about
   // the origin (sum of m x cross v + I w) are conserved to rounding over the whole collision.
-  for (const std::string law : {"linear", "mindlin"}) {
-    Scene s = sphere_on_wall(Vec3::UnitZ(), 0.0, law, 0.4, 0.6, EndOfContact::Pull);
-    s.walls.clear();
-    s.materials.push_back({"steel", 7800.0, 2.0e11, 0.3, std::nullopt, std::nullopt});
-    ParticleSpec a{Vec3(0.0, 0.0, 0.0), Vec3(1.0, 0.3, 0.0), 2e-3, 0};
-    ParticleSpec b{7.02e-3 * Vec3(7.1, 1.5, 0.4).normalized(), Vec3(-0.5, 0.0, 0.1), 5e-3, 1};
-    a.angular_velocity = Vec3(100.0, -40.0, 300.0);
-    b.angular_velocity = Vec3(-20.0, 60.0, 0.0);
-    s.particles = {a, b};
-    s.neighbor_search.method = NeighborMethod::AllPairs;
-    s.time_step.value = law == "mindlin" ? 1e-8 : 2e-7;
-    s.end_time = law == "mindlin" ? 6e-5 : 4e-4;
-    const auto sums = [](const Particles& p) {
-      Vec3 lin = Vec3::Zero(), ang = Vec3::Zero();
-      for (std::size_t i = 0; i < p.size(); ++i) {
-        lin += p.mass[i] * p.velocity[i];
-        ang += p.mass[i] * p.position[i].cross(p.velocity[i]) +
-               p.angular_velocity[i] / p.inv_inertia[i];
-      }
-      return std::pair(lin, ang);
-    };
-    Simulation sim = compose(s);
-    std::visit(
-        [&](auto& e) {
-          const auto [lin0, ang0] = sums(e.particles());
-          bool touched = false;
-          e.run(s.end_time, [&](const auto& eng) {
-            touched = touched || eng.particles().contacts[0] > 0;
-            const auto [lin, ang] = sums(eng.particles());
-            EXPECT_LE((lin - lin0).norm(), 1e-14 * lin0.norm()) << law;
-            EXPECT_LE((ang - ang0).norm(), 1e-12 * ang0.norm()) << law;
-            return !HasFailure();
-          });
-          EXPECT_TRUE(touched) << law;
-          EXPECT_GT((e.particles().angular_velocity[0] - a.angular_velocity).norm(), 1.0) << law;
-        },
-        sim);
-  }
+  for (const std::string law : {"linear", "mindlin"})
+    for (RollingLaw rolling : {RollingLaw::None, RollingLaw::ConstantTorque, RollingLaw::Epsd}) {
+      Scene s = sphere_on_wall(Vec3::UnitZ(), 0.0, law, 0.4, 0.6, EndOfContact::Pull);
+      s.contact.rolling.law = rolling;
+      s.contact.rolling.friction = 0.2;
+      s.contact.rolling.damping = 0.3;
+      s.walls.clear();
+      s.materials.push_back({"steel", 7800.0, 2.0e11, 0.3, std::nullopt, std::nullopt});
+      ParticleSpec a{Vec3(0.0, 0.0, 0.0), Vec3(1.0, 0.3, 0.0), 2e-3, 0};
+      ParticleSpec b{7.02e-3 * Vec3(7.1, 1.5, 0.4).normalized(), Vec3(-0.5, 0.0, 0.1), 5e-3, 1};
+      a.angular_velocity = Vec3(100.0, -40.0, 300.0);
+      b.angular_velocity = Vec3(-20.0, 60.0, 0.0);
+      s.particles = {a, b};
+      s.neighbor_search.method = NeighborMethod::AllPairs;
+      s.time_step.value = law == "mindlin" ? 1e-8 : 2e-7;
+      s.end_time = law == "mindlin" ? 6e-5 : 4e-4;
+      const auto sums = [](const Particles& p) {
+        Vec3 lin = Vec3::Zero(), ang = Vec3::Zero();
+        for (std::size_t i = 0; i < p.size(); ++i) {
+          lin += p.mass[i] * p.velocity[i];
+          ang += p.mass[i] * p.position[i].cross(p.velocity[i]) +
+                 p.angular_velocity[i] / p.inv_inertia[i];
+        }
+        return std::pair(lin, ang);
+      };
+      Simulation sim = compose(s);
+      std::visit(
+          [&](auto& e) {
+            const auto [lin0, ang0] = sums(e.particles());
+            bool touched = false;
+            e.run(s.end_time, [&](const auto& eng) {
+              touched = touched || eng.particles().contacts[0] > 0;
+              const auto [lin, ang] = sums(eng.particles());
+              EXPECT_LE((lin - lin0).norm(), 1e-14 * lin0.norm()) << law;
+              EXPECT_LE((ang - ang0).norm(), 1e-12 * ang0.norm()) << law;
+              return !HasFailure();
+            });
+            EXPECT_TRUE(touched) << law;
+            EXPECT_GT((e.particles().angular_velocity[0] - a.angular_velocity).norm(), 1.0) << law;
+          },
+          sim);
+    }
 }
 
 namespace {
@@ -650,4 +655,140 @@ end_time: 0.01
     EXPECT_NE(std::string(e.what()).find("Hertz collision time needs one"), std::string::npos)
         << e.what();
   }
+}
+
+namespace {
+
+// A sphere (r = 2.5 mm, glass) at rest on its resting overlap on a plane tilted by theta from
+// gravity, or rolling without slip on a level one at speed u; linear friction mu = 0.5, the
+// given rolling resistance.
+Scene on_slope(double theta, double u, RollingLaw rolling, double mu_r) {
+  const Vec3 n = Vec3(std::sin(theta), 0.0, std::cos(theta));
+  Scene s = sphere_on_wall(n, 0.0, "linear", 0.5, 0.5, EndOfContact::Pull);
+  const double g = 9.81, r = 2.5e-3, k = s.contact.k_n;
+  s.gravity = Vec3(0, 0, -g);
+  s.contact.tangential.damping = 0.5;
+  s.contact.rolling = {rolling, mu_r, std::numeric_limits<double>::quiet_NaN(), 0.3};
+  const double m = 2500.0 * 4.0 / 3.0 * kPi * r * r * r;
+  const double delta = m * g * std::cos(theta) / k, l = r - 0.5 * delta;
+  const Vec3 t = Vec3::UnitY().cross(n); // down the slope for theta > 0, along +x when level
+  ParticleSpec p{(r - delta) * n, u * t, r, 0};
+  p.angular_velocity = (u / l) * n.cross(t);
+  s.particles = {p};
+  s.time_step.value = 1e-6;
+  return s;
+}
+
+} // namespace
+
+TEST(Rolling, ConstantTorqueBrakesARollingSphereAtFiveSeventhsMuRG) {
+  // Rolling without slip against a torque mu_r R* m g (R* = r on a wall): friction's force and
+  // the torque together decelerate it at mu_r r g l / (0.4 r^2 + l^2), 5/7 mu_r g for l = r.
+  // The tangential spring takes up the needed force at once; its oscillation moves the speed by
+  // at most a / omega_t (omega_t = sqrt(3.5 k_t / m)): the allowance is twice that.
+  const double u = 0.3, mu_r = 0.05, g = 9.81, r = 2.5e-3;
+  for (RollingLaw law : {RollingLaw::ConstantTorque, RollingLaw::Epsd}) {
+    Scene s = on_slope(0.0, u, law, mu_r);
+    s.end_time = 0.02;
+    const Outcome o = run_scene(s);
+    const double m = o.p.mass[0], delta = m * g / s.contact.k_n, l = r - 0.5 * delta;
+    const double a = mu_r * r * g * l / (0.4 * r * r + l * l);
+    const double omega_t = std::sqrt(3.5 * s.contact.tangential.k_t_ratio * s.contact.k_n / m);
+    // EPSD's spring reaches the cap within k_r's response: its lag is below the allowance too.
+    EXPECT_NEAR(o.p.velocity[0].x(), u - a * o.time, 2.0 * a / omega_t + 1e-6)
+        << (law == RollingLaw::Epsd ? "epsd" : "constant torque");
+    EXPECT_NEAR(a / (mu_r * g), 5.0 / 7.0, 1e-5);
+  }
+}
+
+TEST(Rolling, ASphereOnASlopeRollsDownOrIsHeldAsMuRAndTanThetaSay) {
+  // theta = 10 deg: without rolling resistance it rolls (tan theta < 7/2 mu) at 5/7 g sin theta;
+  // with EPSD and mu_r = 1.5 tan theta it is held, moving only by its springs' deflections
+  // (about 1e-8 m here); the constant torque (model A) holds it too but chatters: its spin
+  // reverses step after step, which the test counts (Ai et al. 2011 and Lethe report the same).
+  const double theta = 10.0 * kPi / 180.0, g = 9.81;
+  const Vec3 down = Vec3::UnitY().cross(Vec3(std::sin(theta), 0.0, std::cos(theta)));
+  {
+    Scene s = on_slope(theta, 0.0, RollingLaw::None, 0.0);
+    s.end_time = 0.05;
+    const Outcome o = run_scene(s);
+    const double a = 5.0 / 7.0 * g * std::sin(theta);
+    EXPECT_NEAR(o.p.velocity[0].dot(down), a * o.time, 2e-3 * a * o.time) << "rolls down";
+  }
+  double late[2] = {0.0, 0.0}; // epsd, constant torque: the largest spin over the last 20 %
+  for (RollingLaw law : {RollingLaw::Epsd, RollingLaw::ConstantTorque}) {
+    Scene s = on_slope(theta, 0.0, law, 1.5 * std::tan(theta));
+    s.end_time = 0.05;
+    const Vec3 x0 = s.particles[0].position;
+    Simulation sim = compose(s);
+    int reversals = 0;
+    double last = 0.0, fastest = 0.0, late_spin = 0.0;
+    std::visit(
+        [&](auto& e) {
+          e.run(s.end_time, [&](const auto& eng) {
+            const double w = eng.particles().angular_velocity[0].y();
+            reversals += (w > 0.0) != (last > 0.0);
+            last = w;
+            fastest = std::max(fastest, eng.particles().velocity[0].norm());
+            if (eng.time() > 0.8 * s.end_time) // the last 10,000 steps
+              late_spin = std::max(late_spin, std::abs(w));
+            return true;
+          });
+          const double moved = (e.particles().position[0] - x0).norm();
+          if (law == RollingLaw::Epsd) {
+            EXPECT_LT(moved, 1e-7) << "epsd holds it";
+          } else {
+            EXPECT_LT(moved, 1e-5) << "constant torque holds it, chattering";
+            // Measured: 275 reversals of the spin in 50,000 steps.
+            EXPECT_GT(reversals, 100) << "the constant torque chatters at rest";
+          }
+        },
+        sim);
+    std::printf("rolling at rest on the slope: %s, %d spin reversals, late spin %.3g rad/s\n",
+                law == RollingLaw::Epsd ? "epsd" : "constant torque", reversals, late_spin);
+    late[law == RollingLaw::Epsd ? 0 : 1] = late_spin;
+  }
+  // EPSD's damped spring settles; the constant torque keeps flipping the spin by about
+  // M dt / I each step.
+  EXPECT_GT(late[1], 10.0 * late[0]) << "the constant torque chatters, epsd settles";
+}
+
+TEST(Rolling, SceneKeys) {
+  const std::string head = R"(materials: [{name: a, density: 2500}]
+particles: [{position: [0, 0, 0], radius: 0.01, material: a}]
+integrator: velocity_verlet
+time_step: {value: 1.0e-5}
+end_time: 0.01
+)";
+  const auto error_of = [&](const std::string& contact) -> std::string {
+    try {
+      parse_scene(head + "contact: " + contact + "\n", "rolling.yaml");
+    } catch (const InputError& e) {
+      return e.key() + " | " + e.what();
+    }
+    return "accepted";
+  };
+  EXPECT_NE(error_of("{k_n: 1e5, e_n: 0.9, rolling: {law: epsd, friction: 0.1}}")
+                .find("contact.rolling | "),
+            std::string::npos);
+  EXPECT_NE(error_of("{k_n: 1e5, e_n: 0.9, tangential: {law: linear, k_t_ratio: 1, friction: "
+                     "0.3}, rolling: {law: epsd, friction: 0.1, damping: 2}}")
+                .find("contact.rolling.damping | "),
+            std::string::npos);
+  EXPECT_NE(error_of("{k_n: 1e5, e_n: 0.9, tangential: {law: linear, k_t_ratio: 1, friction: "
+                     "0.3}, rolling: {law: constant_torque, friction: 0.1, damping: 0.2}}")
+                .find("contact.rolling.damping | "),
+            std::string::npos);
+  EXPECT_NE(error_of("{k_n: 1e5, e_n: 0.9, tangential: {law: linear, k_t_ratio: 1, friction: "
+                     "0.3}, rolling: {law: viscous, friction: 0.1}}")
+                .find("unknown law 'viscous'"),
+            std::string::npos);
+  const Scene ok = parse_scene(head + "contact: {k_n: 1e5, e_n: 0.9, tangential: {law: linear, "
+                                      "k_t_ratio: 1, friction: 0.3}, rolling: {law: epsd, "
+                                      "friction: 0.1, friction_wall: 0.2, damping: 0.3}}\n",
+                               "rolling.yaml");
+  EXPECT_EQ(ok.contact.rolling.law, RollingLaw::Epsd);
+  EXPECT_EQ(ok.contact.rolling.friction, 0.1);
+  EXPECT_EQ(ok.contact.rolling.wall_friction(), 0.2);
+  EXPECT_EQ(ok.contact.rolling.damping, 0.3);
 }

@@ -258,6 +258,10 @@ private:
     if (rotating(p))
       g.relative_velocity += p.angular_velocity[i].cross(-g.lever_i * g.normal);
     g.pair = wall_pair(p, i);
+    if constexpr (Model::has_rolling) {
+      g.rolling_velocity = rotating(p) ? p.angular_velocity[i] : Vec3::Zero();
+      g.rolling_inertia = 1.4 * p.mass[i] * p.radius[i] * p.radius[i];
+    }
     return g;
   }
   // The geometry of the pair (i, j) with centre offset d = x_i - x_j at distance dist.
@@ -275,6 +279,13 @@ private:
       g.relative_velocity += p.angular_velocity[i].cross(-g.lever_i * g.normal) -
                              p.angular_velocity[j].cross(g.lever_j * g.normal);
     g.pair = particle_pair(p, i, j);
+    if constexpr (Model::has_rolling) {
+      // Solid spheres about the contact point: I + m r^2 = 1.4 m r^2 each, in series.
+      g.rolling_velocity =
+          rotating(p) ? Vec3(p.angular_velocity[i] - p.angular_velocity[j]) : Vec3::Zero();
+      g.rolling_inertia = 1.0 / (1.0 / (1.4 * p.mass[i] * p.radius[i] * p.radius[i]) +
+                                 1.0 / (1.4 * p.mass[j] * p.radius[j] * p.radius[j]));
+    }
     return g;
   }
 

@@ -33,6 +33,9 @@ struct ContactGeometry {
   double lever_i = 0.0;                  // distance from i's centre to the contact point, m
   double lever_j = 0.0;                  // the same for j (0 for a wall)
   PairProperties pair;
+  // Set only for a model with rolling resistance (ContactModel::has_rolling):
+  Vec3 rolling_velocity = Vec3::Zero(); // w_i - w_j, rad/s
+  double rolling_inertia = 0.0; // the bodies' moments about the contact point in series, kg m^2
   double normal_rate() const { return -normal.dot(relative_velocity); } // d(overlap)/dt
 };
 
@@ -128,6 +131,7 @@ struct ContactModel {
   };
   static constexpr bool has_state = Tangential::has_state || Rolling::has_state;
   static constexpr bool exerts_torque = Tangential::exerts_torque || Rolling::exerts_torque;
+  static constexpr bool has_rolling = !std::is_same_v<Rolling, NoRolling>;
   static constexpr bool continues_below_zero = Normal::continues_below_zero;
 
   bool operator==(const ContactModel&) const = default;

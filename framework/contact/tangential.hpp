@@ -126,4 +126,81 @@ inline double effective_shear_modulus(double e1, double nu1, double e2, double n
   return 1.0 / (term(e1, nu1) + term(e2, nu2));
 }
 
+
+// Rolling resistance (Ai, Chen, Rotter and Ooi 2011): a torque against the relative rolling
+// of the two bodies, w_r = w_i - w_j without its twisting part along n, as a couple (i gets M,
+// j gets -M: no force, angular momentum kept), bounded by mu_r R* F_b with F_b the Coulomb
+// bound of the normal force (ContactModel::friction_bound).
+// - ConstantTorque (their model A): M = -mu_r R* F_b w_r / |w_r|. A body at rest has no
+//   direction to resist, and near rest the torque flips sign each step: it chatters (doc).
+// - Epsd (elastic-plastic spring-dashpot, their model C): a spring on the accumulated rolling
+//   rotation, M_k += -k_r w_r dt, kept in the tangent plane and capped at mu_r R* F_b; a
+//   dashpot -eta_r w_r acts while the spring is below its cap. k_r = 2.25 mu_r^2 R*^2 k_n (their
+//   choice, k_n the normal law's tangent stiffness), eta_r = damping x 2 sqrt(I_r k_r), I_r the
+//   bodies' moments of inertia about the contact point in series (I + m r^2 for a sphere).
+enum class RollingKind { ConstantTorque, Epsd };
+
+struct RollingHistory {
+  Vec3 m_k = Vec3::Zero(); // N m, the spring's torque on i (Epsd)
+};
+
+struct RollingResistance {
+  using State = RollingHistory;
+  static constexpr bool has_state = true;
+  static constexpr bool exerts_torque = true;
+  static constexpr const char* name = "rolling";
+  RollingKind kind = RollingKind::ConstantTorque;
+  double mu_r = 0.0;
+  double damping = 0.0; // of the critical 2 sqrt(I_r k_r) (Epsd)
+  double k_n = 0.0;     // N/m, a linear normal law's stiffness; or, for Hertz,
+  double estar = 0.0;   // Pa: k_n = 2 E* sqrt(R* delta), its tangent stiffness
+
+  bool operator==(const RollingResistance&) const = default;
+
+  template <bool kEnergies>
+  void add(const ContactGeometry& g, double bound, State& s, double dt, ContactResult& out) const {
+    const Vec3& n = g.normal;
+    Vec3 wr = g.rolling_velocity;
+    wr -= wr.dot(n) * n;
+    const double cap = mu_r * g.pair.r_eff * bound;
+    Vec3 m = Vec3::Zero();
+    if (kind == RollingKind::ConstantTorque) {
+      if (const double w = wr.norm(); w > 0.0)
+        m = -cap / w * wr;
+      if constexpr (kEnergies)
+        out.dissipation += -m.dot(wr);
+    } else {
+      const double kn =
+          estar > 0.0 ? 2.0 * estar * std::sqrt(g.pair.r_eff * std::max(g.overlap, 0.0)) : k_n;
+      const double kr = 2.25 * mu_r * mu_r * g.pair.r_eff * g.pair.r_eff * kn;
+      Vec3 mk = s.m_k - s.m_k.dot(n) * n; // keep it in the tangent plane
+      if (const double before = s.m_k.norm(), now = mk.norm(); now > 0.0)
+        mk *= before / now;
+      mk -= kr * wr * dt;
+      const double mk2 = mk.squaredNorm();
+      const bool limit = mk2 > cap * cap;
+      if (limit)
+        mk *= cap / std::sqrt(mk2);
+      s.m_k = mk;
+      m = mk;
+      if (!limit && damping > 0.0)
+        m -= damping * 2.0 * std::sqrt(g.rolling_inertia * kr) * wr;
+      if constexpr (kEnergies) {
+        if (kr > 0.0)
+          out.stored_energy += 0.5 * mk2 / kr;
+        out.dissipation += limit ? -m.dot(wr) : (m - mk).dot(-wr);
+      }
+    }
+    out.torque_i += m;
+    out.torque_j -= m;
+  }
+  // The rolling spring's mode, sqrt(k_r / I_r), against the normal sqrt(k_n / m*): for solid
+  // spheres 1/I_r = 1/(1.4 m_i r_i^2) + 1/(1.4 m_j r_j^2) and R* < r_i, r_j, so
+  // k_r / I_r <= (2.25 / 1.4) mu_r^2 k_n / m*; the constant torque has no mode.
+  double frequency_ratio(const PairProperties&) const {
+    return kind == RollingKind::Epsd ? 1.5 * mu_r / std::sqrt(1.4) : 0.0;
+  }
+};
+static_assert(RollingContactLaw<RollingResistance>);
+
 } // namespace vdem

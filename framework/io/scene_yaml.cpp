@@ -175,9 +175,50 @@ void read_tangential(const YamlReader& r, const YAML::Node& n, Scene& s) {
     t.friction_wall = friction_coefficient(r, n["friction_wall"], key + ".friction_wall");
 }
 
+// contact.rolling: {law: constant_torque | epsd | none, friction, friction_wall, damping}.
+void read_rolling(const YamlReader& r, const YAML::Node& n, Scene& s) {
+  const std::string key = "contact.rolling";
+  if (!n.IsMap())
+    r.fail(key, "must be a map {law, friction, ...}", n);
+  RollingSpec& rs = s.contact.rolling;
+  const std::string law = r.text(r.child(n, key, "law"), key + ".law");
+  if (law == "none") {
+    r.allow_keys(n, key, {"law"});
+    return;
+  }
+  if (law == "constant_torque") {
+    rs.law = RollingLaw::ConstantTorque;
+    r.allow_keys(n, key, {"law", "friction", "friction_wall"});
+  } else if (law == "epsd") {
+    rs.law = RollingLaw::Epsd;
+    r.allow_keys(n, key, {"law", "friction", "friction_wall", "damping"});
+  } else {
+    r.fail(key + ".law",
+           fmt::format("unknown law '{}' (known: none, constant_torque, epsd)", shown(law)),
+           n["law"]);
+  }
+  if (s.contact.tangential.law == TangentialLaw::None)
+    r.fail(key,
+           "rolling resistance needs a tangential law (contact.tangential): without "
+           "friction nothing turns a rolling sphere's spin into its motion",
+           n);
+  rs.friction = friction_coefficient(r, r.child(n, key, "friction"), key + ".friction");
+  if (n["friction_wall"])
+    rs.friction_wall = friction_coefficient(r, n["friction_wall"], key + ".friction_wall");
+  if (n["damping"]) {
+    rs.damping = r.number(n["damping"], key + ".damping");
+    if (!(rs.damping >= 0.0 && rs.damping <= 1.0))
+      r.fail(
+          key + ".damping",
+          fmt::format("must be in [0, 1] (a fraction of the critical damping), got {}", rs.damping),
+          n["damping"]);
+  }
+}
+
 void read_contact(const YamlReader& r, const YAML::Node& n, Scene& s) {
-  r.allow_keys(n, "contact",
-               {"law", "k_n", "e_n", "wall", "end_of_contact", "mixing", "pairs", "tangential"});
+  r.allow_keys(
+      n, "contact",
+      {"law", "k_n", "e_n", "wall", "end_of_contact", "mixing", "pairs", "tangential", "rolling"});
   ContactSpec& c = s.contact;
   if (n["law"]) {
     const std::string law = r.text(n["law"], "contact.law");
@@ -249,6 +290,8 @@ void read_contact(const YamlReader& r, const YAML::Node& n, Scene& s) {
   }
   if (const YAML::Node t = n["tangential"])
     read_tangential(r, t, s);
+  if (const YAML::Node t = n["rolling"])
+    read_rolling(r, t, s);
 }
 
 // gas: {density, viscosity, velocity, drag}: a uniform gas (forces/uniform_gas.hpp).

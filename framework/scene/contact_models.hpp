@@ -23,6 +23,9 @@ using LsdModel = ContactModel<LinearSpringDashpot>;
 using HertzModel = ContactModel<Hertz>;
 using LsdFrictionModel = ContactModel<LinearSpringDashpot, LinearTangential>;
 using HertzMindlinModel = ContactModel<Hertz, MindlinTangential>;
+using LsdFrictionRollingModel =
+    ContactModel<LinearSpringDashpot, LinearTangential, RollingResistance>;
+using HertzMindlinRollingModel = ContactModel<Hertz, MindlinTangential, RollingResistance>;
 
 // The table model of a plain model: each law of it per pair of materials.
 template <class Plain> struct TableOf;
@@ -48,11 +51,30 @@ template <class N, class T> struct TableOf<ContactModel<N, T, NoRolling>> {
             PerMaterialPairTangential<T>(std::move(tangential), stride)};
   }
 };
+template <class N, class T, class R> struct TableOf<ContactModel<N, T, R>> {
+  using type =
+      ContactModel<PerMaterialPair<N>, PerMaterialPairTangential<T>, PerMaterialPairTangential<R>>;
+  static type make(const std::vector<ContactModel<N, T, R>>& m, int stride) {
+    std::vector<N> normal;
+    std::vector<T> tangential;
+    std::vector<R> rolling;
+    for (const auto& x : m) {
+      normal.push_back(x.normal);
+      tangential.push_back(x.tangential);
+      rolling.push_back(x.rolling);
+    }
+    return {PerMaterialPair<N>(std::move(normal), stride),
+            PerMaterialPairTangential<T>(std::move(tangential), stride),
+            PerMaterialPairTangential<R>(std::move(rolling), stride)};
+  }
+};
 template <class Plain> using TableModel = typename TableOf<Plain>::type;
 using LsdTableModel = TableModel<LsdModel>;
 using HertzTableModel = TableModel<HertzModel>;
 using LsdFrictionTableModel = TableModel<LsdFrictionModel>;
 using HertzMindlinTableModel = TableModel<HertzMindlinModel>;
+using LsdFrictionRollingTableModel = TableModel<LsdFrictionRollingModel>;
+using HertzMindlinRollingTableModel = TableModel<HertzMindlinRollingModel>;
 
 // The law of one contact, from a plain law or a table.
 template <class Law> const Law& law_for(const Law& law, const PairProperties&) {
@@ -136,6 +158,12 @@ inline MindlinTangential mindlin_tangential(const Scene& scene, const Hertz& n, 
   return {gstar, n.damping_factor, friction_of(scene, b), 8.0 * gstar / (2.0 * n.estar)};
 }
 
+inline RollingResistance rolling_resistance(const Scene& scene, double k_n, double estar, int b) {
+  const RollingSpec& r = scene.contact.rolling;
+  return {r.law == RollingLaw::Epsd ? RollingKind::Epsd : RollingKind::ConstantTorque,
+          b == kWallMaterial ? r.wall_friction() : r.friction, r.damping, k_n, estar};
+}
+
 // Frictionless tables of the scene's normal law (whatever its tangential law), for tests and
 // tools that look at the normal laws per pair.
 inline SceneContactModels<LsdTableModel> lsd_models(const Scene& scene) {
@@ -163,7 +191,18 @@ decltype(auto) with_plain_or_tables(ModelsPerMaterial<Plain> m, F&& f) {
 
 template <class F> decltype(auto) with_contact_models(const Scene& scene, F&& f) {
   const TangentialLaw t = scene.contact.tangential.law;
+  const bool rolls = scene.contact.rolling.law != RollingLaw::None;
   if (scene.contact.law == NormalLaw::Hertz) {
+    if (t == TangentialLaw::Mindlin && rolls)
+      return with_plain_or_tables(models_per_material<HertzMindlinRollingModel>(
+                                      scene,
+                                      [&](const PairContactParameters& p, int a, int b) {
+                                        const Hertz n = hertz_law(scene, p, a, b);
+                                        return HertzMindlinRollingModel{
+                                            n, mindlin_tangential(scene, n, a, b),
+                                            rolling_resistance(scene, 0.0, n.estar, b)};
+                                      }),
+                                  f);
     if (t == TangentialLaw::Mindlin)
       return with_plain_or_tables(
           models_per_material<HertzMindlinModel>(
@@ -180,6 +219,16 @@ template <class F> decltype(auto) with_contact_models(const Scene& scene, F&& f)
                                         }),
         f);
   }
+  if (t == TangentialLaw::Linear && rolls)
+    return with_plain_or_tables(models_per_material<LsdFrictionRollingModel>(
+                                    scene,
+                                    [&](const PairContactParameters& p, int, int b) {
+                                      const LinearSpringDashpot n = lsd_law(scene, p);
+                                      return LsdFrictionRollingModel{
+                                          n, linear_tangential(scene, n, b),
+                                          rolling_resistance(scene, n.k_n, 0.0, b)};
+                                    }),
+                                f);
   if (t == TangentialLaw::Linear)
     return with_plain_or_tables(models_per_material<LsdFrictionModel>(
                                     scene,

@@ -59,6 +59,18 @@ struct TangentialSpec {
   double wall_friction() const { return std::isnan(friction_wall) ? friction : friction_wall; }
 };
 
+// Rolling resistance (contact/tangential.hpp, RollingResistance): none, or Ai et al.'s model A
+// (constant_torque) or C (epsd), with the rolling friction coefficient mu_r (friction_wall
+// against walls; NaN: friction) and, for epsd, the dashpot as a fraction of its critical value.
+enum class RollingLaw { None, ConstantTorque, Epsd };
+struct RollingSpec {
+  RollingLaw law = RollingLaw::None;
+  double friction = 0.0;
+  double friction_wall = std::numeric_limits<double>::quiet_NaN();
+  double damping = 0.0;
+  double wall_friction() const { return std::isnan(friction_wall) ? friction : friction_wall; }
+};
+
 // Contact parameters (MFIX's KN/DES_EN_INPUT and KN_W/DES_EN_WALL_INPUT, per material pair).
 // Resolved per pair of materials by scene/material_pairs.hpp: a particle pair of materials a
 // and b takes an explicit `pairs` entry, else the mixing rule applied to each material's own
@@ -80,6 +92,7 @@ struct ContactSpec {
   double wall_poisson_ratio = 0.0;
   EndOfContact end_of_contact = EndOfContact::Pull;
   TangentialSpec tangential;
+  RollingSpec rolling;
 };
 
 struct NeighborSearchSpec {

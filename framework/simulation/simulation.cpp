@@ -19,6 +19,10 @@ template class ContactForces<LsdFrictionModel>;
 template class ContactForces<HertzMindlinModel>;
 template class ContactForces<LsdFrictionTableModel>;
 template class ContactForces<HertzMindlinTableModel>;
+template class ContactForces<LsdFrictionRollingModel>;
+template class ContactForces<HertzMindlinRollingModel>;
+template class ContactForces<LsdFrictionRollingTableModel>;
+template class ContactForces<HertzMindlinRollingTableModel>;
 
 std::unique_ptr<ForceField> make_force_field(const Scene& scene, double dt) {
   return with_contact_models(scene, [&](auto models) -> std::unique_ptr<ForceField> {

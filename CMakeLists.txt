@@ -14,6 +14,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
+enable_language(C) # FindHDF5 checks its C library with the C compiler
+find_package(HDF5 REQUIRED COMPONENTS C CXX) # checkpoints (framework/io/checkpoint.*)
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 find_package(ParaViewVTK REQUIRED) # VTK as Debian's ParaView ships it
 

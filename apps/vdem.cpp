@@ -6,6 +6,7 @@
 #include "harness/stability_map.hpp"
 #include "harness/study.hpp"
 #include "harness/suite.hpp"
+#include "io/checkpoint.hpp"
 #include "io/progress.hpp"
 #include "io/scene_outputs.hpp"
 #include "io/scene_yaml.hpp"
@@ -238,9 +239,15 @@ int bench_scene(const std::string& file, long settle, long steps,
   return 0;
 }
 
-volatile std::sig_atomic_t g_interrupted = 0;
-extern "C" void on_interrupt(int) {
-  g_interrupted = 1;
+// SIGINT and SIGTERM set this, and the run stops between steps: one load of a flag per step, no
+// work in the contact loops.
+volatile std::sig_atomic_t g_signal = 0;
+extern "C" void on_signal(int s) {
+  g_signal = s;
+}
+// The shell's convention: 128 + the signal (130 for SIGINT, 143 for SIGTERM).
+int exit_code_of_signal(int s) {
+  return 128 + s;
 }
 
 // What `vdem run` prints while it runs (on stderr): see io/progress.hpp.
@@ -249,13 +256,42 @@ struct ProgressOptions {
   double line_interval = 10.0; // seconds between plain lines when stderr is not a terminal
 };
 
+// The checkpoint a scene asks for, where --output-dir puts it (its file name kept).
+std::optional<std::string> checkpoint_path(const Scene& scene,
+                                           const std::optional<std::string>& output_dir) {
+  if (!scene.checkpoint)
+    return std::nullopt;
+  std::filesystem::path f = scene.checkpoint->file;
+  if (output_dir)
+    f = std::filesystem::path(*output_dir) / f.filename();
+  return f.string();
+}
+
 int run_scene(const std::string& file, const std::optional<std::string>& output_dir,
-              const ProgressOptions& progress_options) {
+              const ProgressOptions& progress_options, const std::optional<std::string>& resume) {
   const Scene scene = load_scene(file);
   if (scene.stability_check == Scene::StabilityPolicy::Warn)
     for (const std::string& w : stability_problems(scene))
       fmt::print(stderr, "warning: {}: {}\n", file, w);
   Simulation sim = compose(scene);
+  const double dt = resolve_time_step(scene);
+  std::optional<CheckpointData> resumed;
+  if (resume)
+    std::visit(
+        [&](auto& engine) {
+          CheckpointData d;
+          d.engine = engine.state(); // the arrays' sizes and the fixed particle data
+          read_checkpoint(*resume, scene, engine.integrator_name(), d);
+          try {
+            engine.restore(d.engine);
+          } catch (const std::invalid_argument& e) {
+            throw InputError(*resume, "(state)", e.what());
+          }
+          resumed = std::move(d);
+          fmt::print("resumed from {} at t = {:.9g} s (step {})\n", *resume, engine.time(),
+                     engine.steps());
+        },
+        sim);
   const auto start = std::chrono::steady_clock::now();
   const auto seconds = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -265,52 +301,92 @@ int run_scene(const std::string& file, const std::optional<std::string>& output_
     return RunProgress(stderr, mode, engine.time(), scene.end_time, engine.steps(),
                        progress_options.line_interval);
   };
-  if (!scene.outputs.any()) { // nothing to write: no output work at all
-    std::visit(
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  const auto stopped = [&](const auto& engine) {
+    fmt::print(stderr,
+               "interrupted by {} at t = {:.9g} s (step {}): the run stopped between steps; "
+               "the outputs hold every frame so far{}\n",
+               g_signal == SIGTERM ? "SIGTERM" : "SIGINT", engine.time(), engine.steps(),
+               scene.checkpoint ? fmt::format(", resume with vdem run {} --resume {}", file,
+                                              *checkpoint_path(scene, output_dir))
+                                : "");
+    return exit_code_of_signal(g_signal);
+  };
+  if (!scene.outputs.any() && !scene.checkpoint) { // nothing to write: no output work at all
+    return std::visit(
         [&](auto& engine) {
           if (mode == ProgressMode::Off) {
-            engine.run(scene.end_time);
+            engine.run(scene.end_time, [](const auto&) { return g_signal == 0; });
           } else {
             auto progress = make_progress(engine);
             engine.run(scene.end_time, [&](const auto& e) {
               progress.step(e.steps(), e.time());
-              return true;
+              return g_signal == 0;
             });
             progress.finish(engine.steps(), engine.time());
           }
           print_summary(engine, seconds());
+          return g_signal != 0 ? stopped(engine) : 0;
         },
         sim);
-    return 0;
   }
-  SceneOutputs outputs(scene, resolve_time_step(scene), output_dir);
+  const std::optional<std::string> checkpoint = checkpoint_path(scene, output_dir);
+  if (checkpoint)
+    SceneOutputs::check_not_an_output(scene, output_dir, *checkpoint, "checkpoint.file");
+  SceneOutputs outputs(scene, dt, output_dir, resumed ? &resumed->outputs : nullptr);
+  std::optional<OutputSchedule> checkpoint_schedule;
+  if (checkpoint) {
+    checkpoint_schedule.emplace(scene.checkpoint->cadence, dt);
+    if (resumed)
+      checkpoint_schedule->set_next_time(resumed->checkpoint_next_time);
+    else
+      checkpoint_schedule->due(0, 0.0); // the initial state is the scene: nothing to save
+  }
   fmt::print("{}", outputs.describe());
+  if (checkpoint)
+    fmt::print("checkpoint: {}\n", *checkpoint);
   std::fflush(stdout); // before the progress on stderr, when both go to one terminal
-  // Ctrl-C stops the run between steps, so every frame listed in the .pvd is whole.
-  std::signal(SIGINT, on_interrupt);
-  bool interrupted = false;
-  std::visit(
+  const auto write_checkpoint_of = [&](const auto& e) {
+    CheckpointData d{e.state(), outputs.state(),
+                     checkpoint_schedule ? checkpoint_schedule->next_time() : 0.0};
+    write_checkpoint(*checkpoint, scene, e.integrator_name(), e.time(), e.dt(), d);
+  };
+  const int code = std::visit(
       [&](auto& engine) {
-        outputs.observe(0, engine.time(), engine.particles());
+        if (!resumed)
+          outputs.observe(0, engine.time(), engine.particles());
         auto progress = make_progress(engine);
-        engine.run(scene.end_time, [&](const auto& e) {
-          outputs.observe(e.steps(), e.time(), e.particles());
-          progress.step(e.steps(), e.time());
-          interrupted = g_interrupted != 0;
-          return !interrupted;
-        });
+        long last_checkpoint = -1;
+        try {
+          engine.run(scene.end_time, [&](const auto& e) {
+            outputs.observe(e.steps(), e.time(), e.particles());
+            if (checkpoint && checkpoint_schedule->due(e.steps(), e.time())) {
+              write_checkpoint_of(e);
+              last_checkpoint = e.steps();
+            }
+            progress.step(e.steps(), e.time());
+            return g_signal == 0;
+          });
+        } catch (const InstabilityError&) {
+          outputs.finish(); // what was written is whole, under its own name
+          throw;
+        }
         progress.finish(engine.steps(), engine.time());
+        // The last state is always checkpointed (a run may go on from it, e.g. to a later
+        // end_time), before an interrupted run's last frame, which the resumed run must not list.
+        if (checkpoint && last_checkpoint != engine.steps())
+          write_checkpoint_of(engine);
+        if (g_signal != 0)
+          outputs.write_last(engine.steps(), engine.time(), engine.particles());
+        outputs.finish();
         print_summary(engine, seconds());
+        return g_signal != 0 ? stopped(engine) : 0;
       },
       sim);
-  outputs.finish();
   if (const VtkSeriesWriter* vtk = outputs.vtk())
     fmt::print("{} VTK frames in {}\n", vtk->frames_written(), vtk->collection_path());
-  if (interrupted) {
-    fmt::print(stderr, "interrupted: the run stopped early; the outputs hold every frame so far\n");
-    return 130;
-  }
-  return 0;
+  return code;
 }
 
 } // namespace
@@ -355,6 +431,10 @@ int main(int argc, char** argv) {
   std::string scene_file, output_dir;
   run->add_option("scene", scene_file, "scene YAML file")->required();
   run->add_option("--output-dir", output_dir, "folder for the scene's outputs");
+  std::string resume_file;
+  run->add_option("--resume", resume_file,
+                  "continue the run from this checkpoint (written by the same scene: see the "
+                  "scene's checkpoint key); the result is bit-identical to an uninterrupted run");
   ProgressOptions progress_options;
   run->add_flag("-q,--quiet,--no-progress", progress_options.quiet,
                 "no progress on stderr (by default: a line rewritten in place on a terminal, "
@@ -416,9 +496,10 @@ int main(int argc, char** argv) {
 
   try {
     if (*run)
-      return run_scene(scene_file,
-                       output_dir.empty() ? std::nullopt : std::optional<std::string>(output_dir),
-                       progress_options);
+      return run_scene(
+          scene_file, output_dir.empty() ? std::nullopt : std::optional<std::string>(output_dir),
+          progress_options,
+          resume_file.empty() ? std::nullopt : std::optional<std::string>(resume_file));
     if (*bench)
       return bench_scene(bench_file, settle, bench_steps, searches, thread_counts, all_pairs_steps,
                          json);

@@ -3,11 +3,12 @@
 // each integrator, each iteration starting again from the release; the same particle resting
 // on the floor (a wall contact every step); and the run with a second, distant particle, which
 // brings in a neighbour search it never needs.
-#include "simulation/simulation.hpp"
 #include "io/scene_yaml.hpp"
+#include "simulation/simulation.hpp"
 
 #include <benchmark/benchmark.h>
 
+#include <csignal>
 #include <string>
 #include <variant>
 
@@ -23,7 +24,12 @@ vdem::Scene dem02(vdem::IntegratorKind integrator) {
   return s;
 }
 
-void run_steps(benchmark::State& state, const vdem::Scene& s) {
+// What vdem run's observer does after each step when SIGINT or SIGTERM may arrive: read a flag
+// (apps/vdem.cpp). BM_Dem02StepSignalChecked times DEM02's steps with it, beside BM_Dem02Step
+// without it: run both interleaved (--benchmark_enable_random_interleaving) for the ratio.
+volatile std::sig_atomic_t g_signal = 0;
+
+template <bool CheckSignal> void run_steps(benchmark::State& state, const vdem::Scene& s) {
   long steps = 0;
   for (auto _ : state) {
     state.PauseTiming();
@@ -31,7 +37,10 @@ void run_steps(benchmark::State& state, const vdem::Scene& s) {
     state.ResumeTiming();
     std::visit(
         [&](auto& e) {
-          e.run(kRunTime);
+          if constexpr (CheckSignal)
+            e.run(kRunTime, [](const auto&) { return g_signal == 0; });
+          else
+            e.run(kRunTime);
           steps += e.steps();
           benchmark::DoNotOptimize(e.particles().position.data());
         },
@@ -44,7 +53,10 @@ void run_steps(benchmark::State& state, const vdem::Scene& s) {
 }
 
 void BM_Dem02Step(benchmark::State& state) {
-  run_steps(state, dem02(static_cast<vdem::IntegratorKind>(state.range(0))));
+  run_steps<false>(state, dem02(static_cast<vdem::IntegratorKind>(state.range(0))));
+}
+void BM_Dem02StepSignalChecked(benchmark::State& state) {
+  run_steps<true>(state, dem02(static_cast<vdem::IntegratorKind>(state.range(0))));
 }
 
 // The cost of a step in contact: the DEM02 particle resting on the floor (from 20 s on), timed
@@ -73,12 +85,19 @@ void BM_Dem02PlusDistantParticleStep(benchmark::State& state) {
   vdem::ParticleSpec far = s.particles[0];
   far.position = vdem::Vec3(0.15, 0.15, 0.85); // 0.6 m away: never touches the first
   s.particles.push_back(far);
-  run_steps(state, s);
+  run_steps<false>(state, s);
 }
 
 } // namespace
 
 BENCHMARK(BM_Dem02Step)
+    ->ArgName("integrator")
+    ->Arg(static_cast<int>(vdem::IntegratorKind::SymplecticEuler))
+    ->Arg(static_cast<int>(vdem::IntegratorKind::VelocityVerlet))
+    ->Arg(static_cast<int>(vdem::IntegratorKind::AdamsBashforthMfix))
+    ->Arg(static_cast<int>(vdem::IntegratorKind::EventRk4))
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Dem02StepSignalChecked)
     ->ArgName("integrator")
     ->Arg(static_cast<int>(vdem::IntegratorKind::SymplecticEuler))
     ->Arg(static_cast<int>(vdem::IntegratorKind::VelocityVerlet))

@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(vdem_unit_tests
   test_analytic.cpp
   test_case_config.cpp
+  test_checkpoint.cpp
   test_checks.cpp
   test_contact_history.cpp
   test_contact_laws.cpp
@@ -26,7 +27,9 @@ add_executable(vdem_unit_tests
   test_suite.cpp
   test_vtk_output.cpp
   test_walls.cpp)
-target_link_libraries(vdem_unit_tests PRIVATE vdem::verification ParaViewVTK::IO GTest::gtest_main)
+target_link_libraries(vdem_unit_tests PRIVATE vdem::verification ParaViewVTK::IO GTest::gtest_main
+                      ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES})
+target_include_directories(vdem_unit_tests PRIVATE ${HDF5_INCLUDE_DIRS}) # to alter a checkpoint
 target_compile_definitions(vdem_unit_tests PRIVATE VDEM_DATA_ROOT="${VDEM_DATA_ROOT}")
 gtest_discover_tests(vdem_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
@@ -68,7 +71,11 @@ set(bad_scenes
   pair_overlap "particles\\[1\\]\\.position: overlaps particles\\[0\\] at start by 0.1 m"
   particle_file_garbage "particles\\.file: .*garbage\\.xyzr:3: 'oops' after 'x y z r'"
   particle_file_dev_zero "particles\\.file: '/dev/zero' is not a regular file"
-  particle_file_directory "particles\\.file: '.*bad_scenes/\\.' is a directory")
+  particle_file_directory "particles\\.file: '.*bad_scenes/\\.' is a directory"
+  checkpoint_no_cadence "checkpoint: missing required key: every_steps or every_time"
+  checkpoint_empty_file "checkpoint\\.file: must not be empty"
+  checkpoint_unknown_key "checkpoint\\.every: unknown key"
+  checkpoint_is_csv "checkpoint\\.file: 'out/bad/run\\.csv' is the trajectory CSV")
 while(bad_scenes)
   list(POP_FRONT bad_scenes name regex)
   add_test(NAME cli.bad_scene.${name}
@@ -226,7 +233,25 @@ set_tests_properties(install.prefix_runs_from_anywhere PROPERTIES LABELS unit TI
 add_test(NAME cli.interrupt_keeps_series_whole
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt_keeps_series_whole.sh $<TARGET_FILE:vdem>
           ${CMAKE_CURRENT_SOURCE_DIR}/data/long_run.yaml ${CMAKE_CURRENT_BINARY_DIR}/interrupt)
-set_tests_properties(cli.interrupt_keeps_series_whole PROPERTIES LABELS unit TIMEOUT 60)
+add_test(NAME cli.sigterm_keeps_series_whole
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt_keeps_series_whole.sh $<TARGET_FILE:vdem>
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/long_run.yaml ${CMAKE_CURRENT_BINARY_DIR}/sigterm TERM)
+# Checkpoints: SIGTERM a run, resume it, compare with the uninterrupted run; outputs on a device
+# that fills up (root only: it mounts a small tmpfs; skipped otherwise).
+add_test(NAME cli.sigterm_then_resume_is_bit_identical
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sigterm_then_resume.sh $<TARGET_FILE:vdem>
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/checkpointed_bed.yaml ${CMAKE_CURRENT_BINARY_DIR}/resume)
+add_test(NAME cli.resume_refuses_another_scene
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/resume_refusals.sh $<TARGET_FILE:vdem>
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/checkpointed_bed.yaml ${CMAKE_CURRENT_BINARY_DIR}/refusals)
+add_test(NAME cli.outputs_on_a_filling_device
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/full_device.sh $<TARGET_FILE:vdem>
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/checkpointed_bed.yaml ${CMAKE_CURRENT_BINARY_DIR}/full_device)
+set_tests_properties(cli.interrupt_keeps_series_whole cli.sigterm_keeps_series_whole
+                     cli.sigterm_then_resume_is_bit_identical cli.resume_refuses_another_scene
+                     PROPERTIES LABELS unit TIMEOUT 120)
+set_tests_properties(cli.outputs_on_a_filling_device PROPERTIES LABELS unit TIMEOUT 120
+                     SKIP_RETURN_CODE 77)
 
 # ParaView itself opens what we write (label paraview; skipped, not passed, without ParaView).
 add_test(NAME paraview.pvbatch_round_trip

@@ -49,6 +49,7 @@ TEST(TrajectoryCsv, HeaderAndOneRowPerParticlePerFrame) {
     TrajectoryCsvWriter w(path);
     w.write(0.0, p);
     w.write(0.5, p);
+    w.close();
   }
   const auto lines = lines_of(path);
   ASSERT_EQ(lines.size(), 1u + 2u * 2u);
@@ -71,6 +72,7 @@ TEST(TrajectoryCsv, SeventeenDigitsRoundTrip) {
   {
     TrajectoryCsvWriter w(path);
     w.write(0.25, p);
+    w.close();
   }
   const auto lines = lines_of(path);
   ASSERT_EQ(lines.size(), 2u);
@@ -112,4 +114,62 @@ TEST(TrajectoryCsv, WriteErrorsNameTheFile) {
   for (const int frames : {1, 1000}) // an error at close, one while writing
     EXPECT_EQ(message(frames), "/dev/full: cannot be written: No space left on device")
         << frames << " frames";
+}
+
+TEST(TrajectoryCsv, NoFileUnderItsNameUntilItIsWhole) {
+  // The rows go to NAME.part; close() gives the file its name. A writer dropped without close()
+  // (an exception, a crash) leaves only NAME.part, whose name says it is incomplete.
+  const std::string path = temp_file("whole.csv");
+  std::filesystem::remove(path);
+  Particles p;
+  p.add(Vec3(1, 2, 3), Vec3(4, 5, 6), 0.1, 1000, 0, 7);
+  {
+    TrajectoryCsvWriter w(path);
+    w.write(0.0, p);
+    w.flush();
+    EXPECT_FALSE(std::filesystem::exists(path));
+    EXPECT_TRUE(std::filesystem::exists(path + ".part"));
+  }
+  EXPECT_FALSE(std::filesystem::exists(path));
+  {
+    TrajectoryCsvWriter w(path);
+    w.write(0.0, p);
+    w.close();
+  }
+  EXPECT_TRUE(std::filesystem::exists(path));
+  EXPECT_FALSE(std::filesystem::exists(path + ".part"));
+  EXPECT_EQ(lines_of(path).size(), 2u);
+}
+
+TEST(TrajectoryCsv, ResumingDropsTheRowsWrittenAfterTheCheckpoint) {
+  // A run checkpointed after its first frame wrote a second and crashed (NAME.part is left);
+  // the resumed run continues from the checkpoint's length: the second frame is gone, the third
+  // follows the first. The same from a run that closed its file (NAME).
+  Particles p;
+  p.add(Vec3(1, 2, 3), Vec3(4, 5, 6), 0.1, 1000, 0, 7);
+  for (const bool closed : {false, true}) {
+    const std::string path = temp_file(closed ? "resume_closed.csv" : "resume_crashed.csv");
+    std::filesystem::remove(path);
+    long long at = 0;
+    {
+      TrajectoryCsvWriter w(path);
+      w.write(0.5, p);
+      at = w.flush();
+      w.write(1.5, p);
+      if (closed)
+        w.close();
+    }
+    {
+      TrajectoryCsvWriter w(path, at);
+      w.write(2.5, p);
+      w.close();
+    }
+    const auto lines = lines_of(path);
+    ASSERT_EQ(lines.size(), 3u) << closed;
+    EXPECT_EQ(fields(lines[1])[0], "0.5");
+    EXPECT_EQ(fields(lines[2])[0], "2.5");
+    EXPECT_FALSE(std::filesystem::exists(path + ".part"));
+    // A file shorter than the checkpoint counted is not this run's: refused, naming it.
+    EXPECT_THROW(TrajectoryCsvWriter(path, 1000000), std::runtime_error);
+  }
 }

@@ -9,6 +9,7 @@ packages=(
   libyaml-cpp-dev           # scene and case files
   libfmt-dev                # formatting (g++ 12 has no std::format)
   libcli11-dev              # command-line parsing
+  libhdf5-dev               # checkpoints (HDF5's C++ API: H5Cpp.h, libhdf5_cpp)
   libgtest-dev              # unit tests
   libbenchmark-dev          # micro-benchmarks
   python3-matplotlib        # plots

@@ -13,10 +13,13 @@
 #include "neighbor/neighbor_search.hpp"
 #include "walls/plane.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #ifdef _OPENMP
@@ -57,6 +60,14 @@ public:
   // Whether the contact model exerts torques (then the particles must rotate).
   virtual bool exerts_torque() const = 0;
   virtual bool has_history() const = 0;
+
+  // The per-contact history that carries over between steps, as plain tables (none for a model
+  // without history), and back at a state p whose positions it was taken at: the lists are
+  // rebuilt there and the states re-attached by key. Nothing else of a force field changes a
+  // result: the wall clearances of the fused pass only skip particles whose force is exactly
+  // zero, and are measured again on first use.
+  virtual std::vector<HistoryTable> save_history() const = 0;
+  virtual void restore_history(const std::vector<HistoryTable>& tables, const Particles& p) = 0;
 
   // Without pair contacts each particle's forces depend on its own state only, so a step can
   // be taken particle by particle (Engine's fused pass): begin_particle_pass, then
@@ -218,6 +229,33 @@ public:
   }
   bool exerts_torque() const override { return Model::exerts_torque; }
   bool has_history() const override { return Model::has_state; }
+
+  std::vector<HistoryTable> save_history() const override {
+    if constexpr (Model::has_state)
+      return {pair_history_.save("pair"), wall_history_.save("wall")};
+    else
+      return {};
+  }
+  void restore_history(const std::vector<HistoryTable>& tables, const Particles& p) override {
+    if constexpr (Model::has_state) {
+      for (const char* name : {"pair", "wall"}) {
+        const auto t = std::find_if(tables.begin(), tables.end(),
+                                    [&](const HistoryTable& h) { return h.name == name; });
+        if (t == tables.end())
+          throw std::invalid_argument(std::string("no contact history table '") + name + "'");
+        (t->name == "pair" ? pair_history_ : wall_history_).load(*t);
+      }
+    } else if (!tables.empty()) {
+      throw std::invalid_argument("the contact model keeps no history, the state has " +
+                                  std::to_string(tables.size()) + " tables of it");
+    }
+    // Rebuilt at the restored positions: rebind() carries each touching state to its new entry.
+    if (search_) {
+      search_->invalidate();
+      refresh_lists(p);
+    }
+    clearance2_.clear(); // measured again at the next fused pass
+  }
 
   const Model& pair_model() const { return pair_model_; }
   const Model& wall_model() const { return wall_model_; }

@@ -11,6 +11,11 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <typeinfo>
 #include <vector>
 
 namespace vdem {
@@ -27,7 +32,25 @@ inline std::uint64_t wall_contact_key(int particle_id, std::size_t wall) {
          static_cast<std::uint32_t>(wall);
 }
 
+// A history table as plain data, for a checkpoint: each entry's key and touching flag, and its
+// state as doubles_per_state raw doubles. A State is a struct of Vec3 and double fields (Eigen's
+// fixed vectors are plain arrays of doubles but declare copy constructors, so
+// std::is_trivially_copyable says no: standard layout and a size in whole doubles are checked
+// instead). state_type names the type, so a table is never read into another State.
+struct HistoryTable {
+  std::string name; // which table: "pair" or "wall"
+  std::string state_type;
+  std::size_t doubles_per_state = 0;
+  std::vector<std::uint64_t> keys;
+  std::vector<std::uint8_t> touching;
+  std::vector<double> states; // keys.size() x doubles_per_state
+};
+
 template <class State> class ContactHistory {
+  static constexpr bool kStoredAsDoubles =
+      std::is_standard_layout_v<State> && std::is_trivially_destructible_v<State> &&
+      sizeof(State) % sizeof(double) == 0 && alignof(State) <= alignof(double);
+
 public:
   // Re-aligns the history with a new list of `entries` entries whose keys key_of(k) gives,
   // carrying over the state of every contact that was touching.
@@ -70,6 +93,34 @@ public:
   std::uint64_t key(std::size_t k) const { return key_[k]; }
   std::size_t active_contacts() const {
     return static_cast<std::size_t>(std::count(touching_.begin(), touching_.end(), 1));
+  }
+
+  static std::string state_type() { return typeid(State).name(); }
+
+  // The whole table, and back: load() restores exactly what save() took (entries, keys,
+  // touching flags, states), so a rebind after it carries the states as before.
+  HistoryTable save(const std::string& name) const {
+    static_assert(kStoredAsDoubles, "a contact State must be made of Vec3 and double fields");
+    HistoryTable t{name, state_type(), sizeof(State) / sizeof(double), key_, touching_, {}};
+    t.states.resize(state_.size() * t.doubles_per_state);
+    if (!state_.empty())
+      std::memcpy(t.states.data(), state_.data(), state_.size() * sizeof(State));
+    return t;
+  }
+  void load(const HistoryTable& t) {
+    static_assert(kStoredAsDoubles, "a contact State must be made of Vec3 and double fields");
+    if (t.state_type != state_type() || t.doubles_per_state != sizeof(State) / sizeof(double) ||
+        t.touching.size() != t.keys.size() ||
+        t.states.size() != t.keys.size() * t.doubles_per_state)
+      throw std::invalid_argument("contact history table '" + t.name + "' holds states of type " +
+                                  t.state_type + " (" + std::to_string(t.doubles_per_state) +
+                                  " doubles), not of " + state_type());
+    key_ = t.keys;
+    touching_ = t.touching;
+    state_.assign(t.keys.size(), State{});
+    if (!state_.empty())
+      std::memcpy(static_cast<void*>(state_.data()), t.states.data(),
+                  state_.size() * sizeof(State));
   }
 
 private:

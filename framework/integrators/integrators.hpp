@@ -7,8 +7,10 @@
 #include "base/particles.hpp"
 #include "integrators/state.hpp"
 
+#include <algorithm>
 #include <array>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -20,6 +22,22 @@ enum class IntegratorKind { SymplecticEuler, VelocityVerlet, AdamsBashforthMfix,
 const char* to_string(IntegratorKind k);
 std::optional<IntegratorKind> integrator_from_string(const std::string& name);
 std::vector<std::string> integrator_names();
+
+// What a scheme carries from one step to the next beyond the particles' state (a multistep
+// scheme's previous rates), as named arrays of one Vec3 per particle: a checkpoint saves them
+// and a resumed run restores them, so its steps are those the uninterrupted run takes.
+struct NamedArray {
+  std::string name;
+  std::vector<Vec3> values;
+};
+using IntegratorHistory = std::vector<NamedArray>;
+
+// A scheme with no history refuses one (a state from another scheme).
+inline void expect_no_history(const char* scheme, const IntegratorHistory& h) {
+  if (!h.empty())
+    throw std::invalid_argument(std::string(scheme) + " keeps no history between steps, the " +
+                                "state has '" + h.front().name + "'");
+}
 
 // The three classic schemes are written once, as two stages per particle and block around the
 // force evaluation: pre_force (kicks and drift from the rates at the start of the step) and
@@ -62,6 +80,8 @@ template <class Staged, class Evaluate>
 template <class Scheme> struct Staged {
   static constexpr bool staged = true;
   void prepare(const Particles&) {}
+  IntegratorHistory history() const { return {}; }
+  void restore_history(const IntegratorHistory& h) { expect_no_history(Scheme::name, h); }
   void post_force(Vec3&, const Vec3&, double) const {}
   template <class Evaluate> void step(Particles& p, double dt, int threads, Evaluate&& evaluate) {
     staged_step(static_cast<Scheme&>(*this), p, dt, threads, evaluate);
@@ -100,6 +120,24 @@ struct AdamsBashforthMfix : Staged<AdamsBashforthMfix> {
   std::vector<Vec3> previous_acceleration;         // a(n-1), translation
   std::vector<Vec3> previous_angular_acceleration; // alpha(n-1), rotation
 
+  // Empty before the first step (prepare then takes a(n-1) = a(n)).
+  IntegratorHistory history() const {
+    return {{"previous_acceleration", previous_acceleration},
+            {"previous_angular_acceleration", previous_angular_acceleration}};
+  }
+  void restore_history(const IntegratorHistory& h) {
+    for (std::vector<Vec3>* target : {&previous_acceleration, &previous_angular_acceleration}) {
+      const char* name = target == &previous_acceleration ? "previous_acceleration"
+                                                          : "previous_angular_acceleration";
+      const auto it =
+          std::find_if(h.begin(), h.end(), [&](const NamedArray& a) { return a.name == name; });
+      if (it == h.end())
+        throw std::invalid_argument(std::string("adams_bashforth_mfix's history has no '") + name +
+                                    "'");
+      *target = it->values;
+    }
+  }
+
   void prepare(const Particles& p) {
     if (previous_acceleration.size() != p.size())
       previous_acceleration = p.acceleration; // first step: a(n-1) = a(n)
@@ -137,6 +175,9 @@ struct EventRk4 {
     std::vector<Vec3> y0, r0, k, sum;
   };
   std::array<Buffers, 3> buf;
+  // The buffers are scratch, filled afresh at every substep: nothing carries over.
+  IntegratorHistory history() const { return {}; }
+  void restore_history(const IntegratorHistory& h) { expect_no_history(name, h); }
 
   // One RK4 substep of length h over the N first-order pairs. N is a compile-time count (2:
   // translation; 3: with rotation), so each particle's pairs are handled in one loop.

@@ -26,19 +26,30 @@ bool written_by_vtk_series(const fs::path& file, const fs::path& folder) {
          (name.starts_with(base + "_") && name.ends_with(".vtp"));
 }
 
+// Where the scene's outputs go, output_dir replacing their folders (file names kept).
+std::string vtk_folder_of(const Scene& s, const std::optional<std::string>& output_dir) {
+  return s.outputs.vtk ? (output_dir ? *output_dir : s.outputs.vtk->folder) : "";
+}
+std::string csv_path_of(const Scene& s, const std::optional<std::string>& output_dir) {
+  if (!s.outputs.trajectory_csv)
+    return "";
+  fs::path f = s.outputs.trajectory_csv->file;
+  if (output_dir)
+    f = fs::path(*output_dir) / f.filename();
+  return f.string();
+}
+
 } // namespace
 
 SceneOutputs::SceneOutputs(const Scene& scene, double dt,
-                           const std::optional<std::string>& output_dir)
-    : walls_(scene.walls) {
+                           const std::optional<std::string>& output_dir, const OutputsState* resume)
+    : walls_(scene.walls), walls_written_(resume != nullptr) {
   const auto& v = scene.outputs.vtk;
   const auto& c = scene.outputs.trajectory_csv;
-  const std::string vtk_folder = v ? (output_dir ? *output_dir : v->folder) : "";
+  const std::string vtk_folder = vtk_folder_of(scene, output_dir);
   if (c) {
-    fs::path f = c->file;
-    if (output_dir)
-      f = fs::path(*output_dir) / f.filename();
-    csv_path_ = f.string();
+    csv_path_ = csv_path_of(scene, output_dir);
+    const fs::path f = csv_path_;
     if (v && written_by_vtk_series(f, vtk_folder))
       throw InputError(scene.source, "outputs.trajectory_csv.file",
                        fmt::format("'{}' is a file of the VTK series in '{}': give the "
@@ -48,11 +59,34 @@ SceneOutputs::SceneOutputs(const Scene& scene, double dt,
   if (v) {
     vtk_ = std::make_unique<VtkSeriesWriter>(vtk_folder, v->encoding);
     vtk_schedule_.emplace(v->cadence, dt);
+    if (resume) {
+      vtk_->resume(resume->vtk_frame_times);
+      vtk_schedule_->set_next_time(resume->vtk_next_time);
+    }
   }
   if (c) {
-    csv_ = std::make_unique<TrajectoryCsvWriter>(csv_path_);
+    if (resume && resume->csv_bytes < 0)
+      throw InputError(scene.source, "outputs.trajectory_csv",
+                       "the checkpoint was written by a run without a trajectory");
+    csv_ = std::make_unique<TrajectoryCsvWriter>(
+        csv_path_, resume ? std::optional<long long>(resume->csv_bytes) : std::nullopt);
     csv_schedule_.emplace(c->cadence, dt);
+    if (resume)
+      csv_schedule_->set_next_time(resume->csv_next_time);
   }
+}
+
+OutputsState SceneOutputs::state() {
+  OutputsState s;
+  if (vtk_) {
+    s.vtk_next_time = vtk_schedule_->next_time();
+    s.vtk_frame_times = vtk_->frame_times();
+  }
+  if (csv_) {
+    s.csv_next_time = csv_schedule_->next_time();
+    s.csv_bytes = csv_->flush();
+  }
+  return s;
 }
 
 void SceneOutputs::observe(long step, double time, const Particles& p) {
@@ -61,11 +95,39 @@ void SceneOutputs::observe(long step, double time, const Particles& p) {
       vtk_->write_walls(walls_, p);
       walls_written_ = true;
     }
-    if (vtk_schedule_->due(step, time))
+    if (vtk_schedule_->due(step, time)) {
       vtk_->write_frame(time, p);
+      vtk_step_ = step;
+    }
   }
-  if (csv_ && csv_schedule_->due(step, time))
+  if (csv_ && csv_schedule_->due(step, time)) {
     csv_->write(time, p);
+    csv_step_ = step;
+  }
+}
+
+void SceneOutputs::write_last(long step, double time, const Particles& p) {
+  if (vtk_ && vtk_step_ != step) {
+    vtk_->write_frame(time, p);
+    vtk_step_ = step;
+  }
+  if (csv_ && csv_step_ != step) {
+    csv_->write(time, p);
+    csv_step_ = step;
+  }
+}
+
+void SceneOutputs::check_not_an_output(const Scene& scene,
+                                       const std::optional<std::string>& output_dir,
+                                       const std::string& path, const std::string& key) {
+  const fs::path f = fs::weakly_canonical(fs::absolute(path));
+  const bool is_csv = scene.outputs.trajectory_csv &&
+                      f == fs::weakly_canonical(fs::absolute(csv_path_of(scene, output_dir)));
+  if (is_csv ||
+      (scene.outputs.vtk && written_by_vtk_series(path, vtk_folder_of(scene, output_dir))))
+    throw InputError(scene.source, key,
+                     fmt::format("'{}' is {}: give it another name", path,
+                                 is_csv ? "the trajectory CSV" : "a file of the VTK series"));
 }
 
 void SceneOutputs::finish() {

@@ -41,6 +41,9 @@ public:
     next_time_ = k * c_.every_time;
     return true;
   }
+  // The schedule's whole state (every_steps needs none): a checkpoint keeps it.
+  double next_time() const { return next_time_; }
+  void set_next_time(double t) { next_time_ = t; }
 
 private:
   Cadence c_;
@@ -48,13 +51,36 @@ private:
   double next_time_ = 0.0;
 };
 
+// Where the outputs stand, for a checkpoint: the schedules, the frames listed, the trajectory's
+// length. A run resumed from it writes what the uninterrupted run writes after that step.
+struct OutputsState {
+  double vtk_next_time = 0.0;
+  double csv_next_time = 0.0;
+  std::vector<double> vtk_frame_times;
+  long long csv_bytes = -1; // -1: no trajectory
+};
+
 class SceneOutputs {
 public:
-  // output_dir, when given, replaces the scene's folders (the file names are kept).
-  SceneOutputs(const Scene& scene, double dt, const std::optional<std::string>& output_dir);
+  // output_dir, when given, replaces the scene's folders (the file names are kept). With
+  // `resume`, continues the outputs of a run that stood there (the .pvd is written again with
+  // its frames, the trajectory cut to its length); the initial state is not written again.
+  SceneOutputs(const Scene& scene, double dt, const std::optional<std::string>& output_dir,
+               const OutputsState* resume = nullptr);
+
+  // The state to checkpoint; the trajectory's rows so far are flushed to its file first.
+  OutputsState state();
 
   // Writes what is due at this state (the initial state is step 0, always written).
   void observe(long step, double time, const Particles& p);
+
+  // An interrupted run's last state: written by each output that has not written this step.
+  void write_last(long step, double time, const Particles& p);
+
+  // Refuses (InputError naming the scene and `key`) a path that is one of the files the scene's
+  // outputs write (given output_dir), before any is written.
+  static void check_not_an_output(const Scene& scene, const std::optional<std::string>& output_dir,
+                                  const std::string& path, const std::string& key);
 
   // After the last observe: makes sure what was written reached its files (throws naming the
   // file that could not be written).
@@ -71,6 +97,7 @@ private:
   std::string csv_path_;
   std::vector<PlaneWall> walls_;
   bool walls_written_ = false;
+  long vtk_step_ = -1, csv_step_ = -1; // the step each last wrote
 };
 
 } // namespace vdem

@@ -12,11 +12,15 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <string_view>
 #include <tuple>
+#include <utility>
 
 namespace vdem {
 
@@ -411,12 +415,85 @@ void read_outputs(const YamlReader& r, const YAML::Node& n, Scene& s) {
   }
 }
 
+// checkpoint: {file, every_steps | every_time}.
+void read_checkpoint(const YamlReader& r, const YAML::Node& n, Scene& s) {
+  const std::string key = "checkpoint";
+  r.allow_keys(n, key, {"file", "every_steps", "every_time"});
+  CheckpointOutput out;
+  out.file = r.text(r.child(n, key, "file"), key + ".file");
+  if (out.file.empty())
+    r.fail(key + ".file", "must not be empty", n["file"]);
+  out.cadence = read_cadence(r, n, key);
+  s.checkpoint = out;
+}
+
+// FNV-1a, 64 bits: a stable hash of bytes (std::hash may differ between builds).
+std::uint64_t fnv1a(std::string_view bytes, std::uint64_t h = 14695981039346656037ull) {
+  for (const char c : bytes) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+// A node's value as text that depends on its values alone: keys sorted, comments and layout
+// gone, every number written as its double in hexadecimal (1e5 and 100000.0 are one value).
+std::string canonical(const YAML::Node& n) {
+  switch (n.Type()) {
+  case YAML::NodeType::Map: {
+    std::vector<std::pair<std::string, std::string>> entries;
+    for (const auto& kv : n)
+      entries.emplace_back(kv.first.as<std::string>(), canonical(kv.second));
+    std::sort(entries.begin(), entries.end());
+    std::string out = "{";
+    for (const auto& [k, v] : entries)
+      out += fmt::format("{}:{}={},", k.size(), k, v); // length first: unambiguous
+    return out + "}";
+  }
+  case YAML::NodeType::Sequence: {
+    std::string out = "[";
+    for (const auto& e : n)
+      out += canonical(e) + ",";
+    return out + "]";
+  }
+  case YAML::NodeType::Scalar: {
+    const std::string& v = n.Scalar();
+    char* end = nullptr;
+    const double d = std::strtod(v.c_str(), &end);
+    if (!v.empty() && end == v.c_str() + v.size())
+      return fmt::format("{:a}", d);
+    return fmt::format("{}:{}", v.size(), v);
+  }
+  default:
+    return "~";
+  }
+}
+
+// Scene::fingerprint: the keys that determine the numbers, each by the hash of its canonical
+// value; the particles by their loaded values (a particle file's content, not its name).
+void fill_fingerprint(const YAML::Node& root, Scene& s) {
+  static const std::set<std::string> not_numbers = {"end_time", "outputs", "checkpoint",
+                                                    "stability_check", "particles"};
+  for (const auto& kv : root) {
+    const auto key = kv.first.as<std::string>();
+    if (!not_numbers.contains(key))
+      s.fingerprint.emplace_back(key, fnv1a(canonical(kv.second)));
+  }
+  std::uint64_t h = fnv1a("particles");
+  for (const ParticleSpec& p : s.particles)
+    h = fnv1a(fmt::format("{:a},{:a},{:a};{:a},{:a},{:a};{:a};{}\n", p.position.x(), p.position.y(),
+                          p.position.z(), p.velocity.x(), p.velocity.y(), p.velocity.z(), p.radius,
+                          p.material),
+              h);
+  s.fingerprint.emplace_back("particles", h);
+  std::sort(s.fingerprint.begin(), s.fingerprint.end());
+}
+
 Scene read_scene(const YamlReader& r, const YAML::Node& root) {
   r.allow_keys(root, "",
                {"gravity", "materials", "contact", "walls", "particles", "gas", "integrator",
-                "time_step", "end_time", "outputs", "neighbor_search", "threads",
-                "allow_initial_overlap",
-                "allow_initial_wall_overlap", "stability_check"});
+                "time_step", "end_time", "outputs", "checkpoint", "neighbor_search", "threads",
+                "allow_initial_overlap", "allow_initial_wall_overlap", "stability_check"});
   Scene s;
   s.source = r.file();
   if (root["gravity"])
@@ -471,7 +548,10 @@ Scene read_scene(const YamlReader& r, const YAML::Node& root) {
   s.end_time = positive(r, r.child(root, "", "end_time"), "end_time");
   if (root["outputs"])
     read_outputs(r, root["outputs"], s);
+  if (root["checkpoint"])
+    read_checkpoint(r, root["checkpoint"], s);
   validate_scene(s);
+  fill_fingerprint(root, s);
   return s;
 }
 

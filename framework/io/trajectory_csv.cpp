@@ -11,51 +11,63 @@
 
 namespace vdem {
 
-TrajectoryCsvWriter::TrajectoryCsvWriter(const std::string& path) : path_(path) {
-  const auto parent = std::filesystem::path(path).parent_path();
-  std::error_code ec;
-  if (!parent.empty())
-    std::filesystem::create_directories(parent, ec);
-  file_ = std::fopen(path.c_str(), "w");
-  if (!file_)
-    throw std::runtime_error(
-        fmt::format("{}: cannot be created for writing: {}", path, std::strerror(errno)));
-  fmt::print(file_, "time,id,x,y,z,vx,vy,vz,contacts\n");
-}
+namespace fs = std::filesystem;
 
-TrajectoryCsvWriter::~TrajectoryCsvWriter() {
-  if (file_)
-    std::fclose(file_);
+TrajectoryCsvWriter::TrajectoryCsvWriter(const std::string& path,
+                                         std::optional<long long> resume_at)
+    : path_(path) {
+  if (!resume_at) {
+    file_ = std::make_unique<AtomicFile>(path);
+    fmt::print(file_->get(), "time,id,x,y,z,vx,vy,vz,contacts\n");
+    return;
+  }
+  const std::string part = AtomicFile::temp_name(path);
+  std::error_code ec;
+  if (fs::is_regular_file(path, ec) || fs::is_regular_file(part, ec)) {
+    // A run that stopped cleanly renamed its trajectory; one that crashed left the temporary.
+    const std::string from = fs::is_regular_file(part, ec) ? part : path;
+    const auto size = static_cast<long long>(fs::file_size(from, ec));
+    if (ec || size < *resume_at)
+      throw std::runtime_error(fmt::format(
+          "{}: holds {} bytes, fewer than the {} the checkpoint counted: not the trajectory of "
+          "the checkpointed run",
+          from, ec ? 0 : size, *resume_at));
+    if (from != part)
+      fs::rename(from, part);
+    fs::resize_file(part, static_cast<std::uintmax_t>(*resume_at));
+    file_ = std::make_unique<AtomicFile>(path, "a");
+    return;
+  }
+  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec)) { // a device: write on
+    file_ = std::make_unique<AtomicFile>(path, "a");
+    return;
+  }
+  throw std::runtime_error(
+      fmt::format("{}: the trajectory to resume is missing (nor is there {})", path, part));
 }
 
 void TrajectoryCsvWriter::write(double time, const Particles& p) {
+  std::FILE* f = file_->get();
   try {
     for (std::size_t i = 0; i < p.size(); ++i) {
       const Vec3& x = p.position[i];
       const Vec3& v = p.velocity[i];
-      fmt::print(file_, "{:.12g},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{}\n", time,
+      fmt::print(f, "{:.12g},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{}\n", time,
                  p.id[i], x.x(), x.y(), x.z(), v.x(), v.y(), v.z(), p.contacts[i]);
     }
   } catch (const std::system_error& e) { // fmt's "cannot write to file" names no file
-    throw std::runtime_error(
-        fmt::format("{}: cannot be written: {}", path_, std::strerror(e.code().value())));
+    throw std::runtime_error(file_->failure(e.code().value()));
   }
-  if (std::ferror(file_))
-    throw std::runtime_error(fmt::format("{}: cannot be written", path_));
+  file_->check();
+}
+
+long long TrajectoryCsvWriter::flush() {
+  return file_->flush();
 }
 
 void TrajectoryCsvWriter::close() {
-  if (!file_)
-    return;
-  std::FILE* f = std::exchange(file_, nullptr);
-  errno = 0;
-  int error = 0;
-  if (std::fflush(f) != 0 || std::ferror(f))
-    error = errno != 0 ? errno : EIO;
-  if (std::fclose(f) != 0 && error == 0)
-    error = errno;
-  if (error != 0)
-    throw std::runtime_error(fmt::format("{}: cannot be written: {}", path_, std::strerror(error)));
+  if (file_)
+    std::exchange(file_, nullptr)->commit(true);
 }
 
 } // namespace vdem

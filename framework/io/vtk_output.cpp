@@ -1,14 +1,18 @@
 #include "io/vtk_output.hpp"
 
+#include "io/atomic_file.hpp"
+
 #include <Eigen/Geometry>
 #include <fmt/format.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
+#include <vtkErrorCode.h>
 #include <vtkFieldData.h>
 #include <vtkIndent.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
+#include <vtkObject.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -20,9 +24,10 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
+#include <system_error>
 
 namespace fs = std::filesystem;
 
@@ -53,9 +58,28 @@ void write_polydata(vtkPolyData* data, const fs::path& path, VtkEncoding encodin
     w->EncodeAppendedDataOff();
     w->SetCompressorTypeToZLib();
   }
-  if (w->Write() != 1)
-    throw std::runtime_error(fmt::format("{}: VTK could not write the file", tmp.string()));
-  fs::rename(tmp, path);
+  // VTK reports a failed write (a full disk) by Write's result and its error code; its own
+  // messages (several lines from its pipeline) are silenced, the error below names the file.
+  const bool display = vtkObject::GetGlobalWarningDisplay();
+  vtkObject::GlobalWarningDisplayOff();
+  const bool written = w->Write() == 1 && w->GetErrorCode() == 0;
+  vtkObject::SetGlobalWarningDisplay(display);
+  if (!written) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    const fs::space_info space =
+        fs::space(path.parent_path().empty() ? "." : path.parent_path(), ec);
+    const bool full =
+        w->GetErrorCode() == vtkErrorCode::OutOfDiskSpaceError || (!ec && space.available == 0);
+    throw std::runtime_error(
+        fmt::format("{}: cannot be written: {}", path.string(),
+                    full ? "No space left on device" : "VTK could not write the file"));
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec)
+    throw std::runtime_error(
+        fmt::format("{}: cannot be renamed to {}: {}", tmp.string(), path.string(), ec.message()));
 }
 
 } // namespace
@@ -137,17 +161,18 @@ void VtkSeriesWriter::write_collection() const {
     collection->AddNestedElement(ds);
   }
   root->AddNestedElement(collection);
-  const fs::path path = collection_path();
-  const fs::path tmp = path.string() + ".part";
-  {
-    std::ofstream out(tmp);
-    vtkIndent indent; // one element a line, so people can read it
-    vtkXMLUtilities::FlattenElement(root, out, &indent, 0);
-    out << "\n";
-    if (!out)
-      throw std::runtime_error(fmt::format("{}: cannot be written", tmp.string()));
-  }
-  fs::rename(tmp, path);
+  std::ostringstream out;
+  vtkIndent indent; // one element a line, so people can read it
+  vtkXMLUtilities::FlattenElement(root, out, &indent, 0);
+  out << "\n";
+  write_file_atomically(collection_path(), out.str());
+}
+
+void VtkSeriesWriter::resume(const std::vector<double>& frame_times) {
+  frames_.clear();
+  for (const double t : frame_times)
+    frames_.emplace_back(t, fmt::format("{}_{:06d}.vtp", basename_, frames_.size()));
+  write_collection(); // drops any frame a crashed run wrote after the checkpoint
 }
 
 std::vector<Vec3> clip_plane_to_box(const PlaneWall& wall, const Vec3& lo, const Vec3& hi) {

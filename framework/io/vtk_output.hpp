@@ -29,6 +29,15 @@ public:
   const std::string& folder() const { return folder_; }
   std::string collection_path() const;
   std::size_t frames_written() const { return frames_.size(); }
+  // The times of the frames listed so far, and a series continued from them (a resumed run):
+  // the collection is written at once with those frames, the next frame takes the next number.
+  std::vector<double> frame_times() const {
+    std::vector<double> t;
+    for (const auto& f : frames_)
+      t.push_back(f.first);
+    return t;
+  }
+  void resume(const std::vector<double>& frame_times);
 
 private:
   void write_collection() const;

@@ -78,6 +78,8 @@ public:
   double skin() const { return skin_; }
   const HalfList& pairs() const { return list_; }
   long builds() const { return builds_; }
+  // The next update rebuilds, whatever the particles moved (after a restored state).
+  void invalidate() { builds_ = 0; }
 
 protected:
   explicit NeighborSearch(double skin) : skin_(skin) {}

@@ -9,9 +9,11 @@
 #include "neighbor/neighbor_search.hpp"
 #include "walls/plane.hpp"
 
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace vdem {
@@ -108,6 +110,13 @@ struct TrajectoryCsvOutput {
   Cadence cadence;
 };
 
+// checkpoint: {file, every_steps | every_time}: the whole state of the run, to resume it from
+// (io/checkpoint.hpp); written at this cadence, when the run ends and when it is interrupted.
+struct CheckpointOutput {
+  std::string file;
+  Cadence cadence;
+};
+
 struct Outputs {
   std::optional<VtkOutput> vtk;
   std::optional<TrajectoryCsvOutput> trajectory_csv;
@@ -140,6 +149,12 @@ struct Scene {
   // base/time_reached.hpp): never short of it, past it by less than one step.
   double end_time = 0.0; // s
   Outputs outputs;
+  std::optional<CheckpointOutput> checkpoint;
+  // A hash of the canonical value of each top-level key that determines the numbers of a run
+  // (every key but end_time, outputs, checkpoint, stability_check; the particles as loaded, so a
+  // particle file's content counts), filled by the scene reader: a checkpoint records it and a
+  // resume compares it key by key. Empty for a scene built in code.
+  std::vector<std::pair<std::string, std::uint64_t>> fingerprint;
 };
 
 // The floor: the first wall whose inward normal points against gravity; null without gravity or

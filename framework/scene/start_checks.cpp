@@ -132,6 +132,8 @@ void check_output_cadences(const Scene& s) {
     check(s.outputs.vtk->cadence, "outputs.vtk.every_time");
   if (s.outputs.trajectory_csv)
     check(s.outputs.trajectory_csv->cadence, "outputs.trajectory_csv.every_time");
+  if (s.checkpoint)
+    check(s.checkpoint->cadence, "checkpoint.every_time");
 }
 
 } // namespace vdem

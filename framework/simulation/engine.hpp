@@ -11,6 +11,7 @@
 #include "base/time_reached.hpp"
 #include "contact/contact_forces.hpp"
 #include "forces/uniform_gas.hpp"
+#include "integrators/integrators.hpp"
 
 #include <fmt/format.h>
 
@@ -18,6 +19,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -31,6 +33,21 @@ struct EngineLimits {
   double max_travel_per_step = 0.5;
   // What the scene's stability assessment says (the limit, the step needed): added to messages.
   std::string advice;
+};
+
+// Everything a run carries from one step to the next, as plain data: a run restored from it
+// takes the steps the original run would have taken, to the last bit. The particles are whole
+// (their fixed arrays, radius, mass, ids, come from the scene and must match); the accelerations
+// are kept rather than evaluated again, since a scheme's last evaluation may have seen another
+// velocity (velocity Verlet's half-kicked one). The neighbour lists are not kept: rebuilt at the
+// restored positions, they hold every touching pair as before, and a row's pairs are summed in
+// index order whatever the list (neighbor_search.hpp), so the forces are the same bits.
+struct EngineState {
+  long steps = 0;
+  long evaluations = 0;
+  Particles particles;
+  IntegratorHistory integrator;              // e.g. Adams-Bashforth's previous rates
+  std::vector<HistoryTable> contact_history; // none for a model without history
 };
 
 template <class Integrator> class Engine {
@@ -78,6 +95,35 @@ public:
   const UniformGas* gas() const { return gas_ ? &*gas_ : nullptr; }
   int threads() const { return threads_; }
   static const char* integrator_name() { return Integrator::name; }
+
+  EngineState state() const {
+    return {steps_, evaluations_, p_, integrator_.history(), forces_->save_history()};
+  }
+  // Continues from a state taken of an engine composed from the same scene. Throws
+  // std::invalid_argument naming what does not fit (another number of particles, other ids).
+  void restore(const EngineState& s) {
+    const Particles& q = s.particles;
+    if (q.size() != p_.size() || q.id != p_.id || q.rotates() != p_.rotates())
+      throw std::invalid_argument(fmt::format("the state holds {} particles{}, the run {}{}",
+                                              q.size(), q.rotates() ? " that rotate" : "",
+                                              p_.size(), p_.rotates() ? " that rotate" : ""));
+    if (s.steps < 0 || s.evaluations < 0)
+      throw std::invalid_argument(fmt::format("the state is at step {}", s.steps));
+    integrator_.restore_history(s.integrator);
+    p_.position = q.position;
+    p_.velocity = q.velocity;
+    p_.acceleration = q.acceleration;
+    p_.force = q.force;
+    p_.contacts = q.contacts;
+    if (p_.rotates()) {
+      p_.angular_velocity = q.angular_velocity;
+      p_.angular_acceleration = q.angular_acceleration;
+      p_.torque = q.torque;
+    }
+    forces_->restore_history(s.contact_history, p_);
+    steps_ = s.steps;
+    evaluations_ = s.evaluations;
+  }
 
   double kinetic_energy() const {
     double e = 0.0;

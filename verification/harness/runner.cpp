@@ -51,41 +51,34 @@ void print_point(const Case& c, const PointResult& r, std::FILE* out) {
   fmt::print(out, "  verdict {} {}: {}\n", c.name(), r.point.label, verdict(r.passed()));
 }
 
-std::FILE* open_for_writing(const std::string& path) {
-  const auto parent = std::filesystem::path(path).parent_path();
-  if (!parent.empty())
-    std::filesystem::create_directories(parent);
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (!f)
-    throw std::runtime_error(
-        fmt::format("{}: cannot be created for writing: {}", path, std::strerror(errno)));
-  return f;
+std::unique_ptr<AtomicFile> open_for_writing(const std::string& path) {
+  return std::make_unique<AtomicFile>(path);
 }
 
 void write_csv(const std::string& path, const Case& c, const std::string& variant,
                const SweepResult& result) {
-  std::FILE* f = open_for_writing(path);
+  const auto f = open_for_writing(path);
   bool header = false;
   for (const PointResult& r : result.points) {
     if (!header) {
-      fmt::print(f, "case,variant,point");
+      f->print("case,variant,point");
       for (const auto& [key, value] : r.point.values)
-        fmt::print(f, ",{}", key);
+        f->print(",{}", key);
       for (const std::string& col : r.table.columns)
-        fmt::print(f, ",{}", col);
-      fmt::print(f, ",point_verdict\n");
+        f->print(",{}", col);
+      f->print(",point_verdict\n");
       header = true;
     }
     for (const auto& row : r.table.rows) {
-      fmt::print(f, "{},{},{}", c.name(), variant, r.point.label);
+      f->print("{},{},{}", c.name(), variant, r.point.label);
       for (const auto& [key, value] : r.point.values)
-        fmt::print(f, ",{:.10g}", value);
+        f->print(",{:.10g}", value);
       for (double v : row)
-        fmt::print(f, ",{:.12g}", v);
-      fmt::print(f, ",{}\n", verdict(r.passed()));
+        f->print(",{:.12g}", v);
+      f->print(",{}\n", verdict(r.passed()));
     }
   }
-  std::fclose(f);
+  f->commit();
 }
 
 SweepResult run_case(const Case& c, const RunOptions& options, std::FILE* out) {

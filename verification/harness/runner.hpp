@@ -3,7 +3,10 @@
 // numbers as CSV, and a verdict line per check.
 #include "harness/case.hpp"
 
+#include "io/atomic_file.hpp"
+
 #include <cstdio>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -21,8 +24,9 @@ struct RunOptions {
 SweepResult run_case(const Case& c, const RunOptions& options, std::FILE* out);
 
 void print_point(const Case& c, const PointResult& r, std::FILE* out);
-// Creates the file's folder and opens it; a std::runtime_error naming the file if it cannot.
-std::FILE* open_for_writing(const std::string& path);
+// Creates the file's folder and opens it to be written whole or not at all (io/atomic_file.hpp:
+// commit() gives it its name); a std::runtime_error naming the file if it cannot.
+std::unique_ptr<AtomicFile> open_for_writing(const std::string& path);
 void write_csv(const std::string& path, const Case& c, const std::string& variant,
                const SweepResult& result);
 

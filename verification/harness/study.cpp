@@ -1,5 +1,7 @@
 #include "harness/study.hpp"
 
+#include "io/atomic_file.hpp"
+
 #include "harness/fit.hpp"
 #include "io/progress.hpp"
 
@@ -80,21 +82,15 @@ StudyResult run_study(const Case& c, const StudySpec& spec,
 
 void write_study_csv(const std::string& path, const Case& c, const StudySpec& spec,
                      const StudyResult& r) {
-  const auto parent = std::filesystem::path(path).parent_path();
-  if (!parent.empty())
-    std::filesystem::create_directories(parent);
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (!f)
-    throw std::runtime_error(path + ": cannot be created for writing");
-  fmt::print(f, "case,variant,point,integrator,fraction_of_collision_time,dt_s,steps,"
-                "force_evaluations,max_relative_error,rms_relative_error,wall_seconds_median,"
-                "observed_order\n");
+  AtomicFile f(path); // whole or absent under its name
+  f.print("case,variant,point,integrator,fraction_of_collision_time,dt_s,steps,"
+          "force_evaluations,max_relative_error,rms_relative_error,wall_seconds_median,"
+          "observed_order\n");
   for (const StudyRun& s : r.runs)
-    fmt::print(f, "{},{},{},{},{:.6g},{:.6g},{},{},{:.6g},{:.6g},{:.6g},{:.4f}\n", c.name(),
-               spec.variant, spec.point, s.integrator, s.fraction, s.dt, s.steps,
-               s.force_evaluations, s.max_error, s.rms_error, s.wall_seconds,
-               r.observed_order.at(s.integrator));
-  std::fclose(f);
+    f.print("{},{},{},{},{:.6g},{:.6g},{},{},{:.6g},{:.6g},{:.6g},{:.4f}\n", c.name(), spec.variant,
+            spec.point, s.integrator, s.fraction, s.dt, s.steps, s.force_evaluations, s.max_error,
+            s.rms_error, s.wall_seconds, r.observed_order.at(s.integrator));
+  f.commit();
 }
 
 std::vector<OrderVerdict> judge_orders(const StudySpec& spec, const StudyResult& r) {

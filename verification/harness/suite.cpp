@@ -309,31 +309,31 @@ void print_suite(const SuiteResult& r, std::FILE* out) {
 
 void write_suite_csv(const std::string& summary_path, const std::string& points_path,
                      const SuiteResult& r) {
-  std::FILE* f = open_for_writing(summary_path);
-  fmt::print(f, "case,variant,points,points_passed,sweep_checks,sweep_passed,worst_where,"
-                "worst_check,worst_measured,worst_relation,worst_limit,worst_fraction_of_limit,"
-                "wall_seconds,verdict\n");
+  auto f = open_for_writing(summary_path);
+  f->print("case,variant,points,points_passed,sweep_checks,sweep_passed,worst_where,"
+           "worst_check,worst_measured,worst_relation,worst_limit,worst_fraction_of_limit,"
+           "wall_seconds,verdict\n");
   for (const SuiteRow& row : r.rows)
-    fmt::print(f, "{},{},{},{},{},{},{},{},{:.6g},{}\n", csv_field(row.case_name),
-               csv_field(row.variant), row.points, row.points_passed, row.sweep_checks,
-               row.sweep_passed, row.worst ? csv_field(row.worst->where) : "",
-               worst_fields(row.worst), row.wall_seconds, verdict(row.passed()));
-  std::fclose(f);
+    f->print("{},{},{},{},{},{},{},{},{:.6g},{}\n", csv_field(row.case_name),
+             csv_field(row.variant), row.points, row.points_passed, row.sweep_checks,
+             row.sweep_passed, row.worst ? csv_field(row.worst->where) : "",
+             worst_fields(row.worst), row.wall_seconds, verdict(row.passed()));
+  f->commit();
 
   f = open_for_writing(points_path);
-  fmt::print(f, "case,variant,point,checks,checks_passed,worst_check,worst_measured,"
-                "worst_relation,worst_limit,worst_fraction_of_limit,verdict,wall_seconds\n");
+  f->print("case,variant,point,checks,checks_passed,worst_check,worst_measured,"
+           "worst_relation,worst_limit,worst_fraction_of_limit,verdict,wall_seconds\n");
   for (const SuitePoint& p : r.points) {
     std::optional<WorstCheck> w;
     consider(w, p.result.point.label, p.result.checks);
     int ok = 0;
     for (const Check& k : p.result.checks)
       ok += k.passed() ? 1 : 0;
-    fmt::print(f, "{},{},{},{},{},{},{},{:.6g}\n", csv_field(p.c->name()), csv_field(p.variant),
-               csv_field(p.result.point.label), p.result.checks.size(), ok, worst_fields(w),
-               verdict(p.result.passed()), p.wall_seconds);
+    f->print("{},{},{},{},{},{},{},{:.6g}\n", csv_field(p.c->name()), csv_field(p.variant),
+             csv_field(p.result.point.label), p.result.checks.size(), ok, worst_fields(w),
+             verdict(p.result.passed()), p.wall_seconds);
   }
-  std::fclose(f);
+  f->commit();
 }
 
 } // namespace vdem::verification

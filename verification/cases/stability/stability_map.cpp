@@ -1,5 +1,6 @@
 #include "harness/stability_map.hpp"
 
+#include "io/atomic_file.hpp"
 #include "scene/stability.hpp"
 #include "stability/bounce_runs.hpp"
 
@@ -39,32 +40,30 @@ bool oscillation_stable(const std::string& root, IntegratorKind integ, double w_
 } // namespace
 
 int write_stability_map(const std::string& data_root, const std::string& csv_path) {
-  std::FILE* f = std::fopen(csv_path.c_str(), "w");
-  if (!f)
-    throw std::runtime_error(csv_path + ": cannot be created for writing");
-  fmt::print(f, "kind,integrator,e_n,omega0_dt,stable\n");
+  AtomicFile f(csv_path); // whole or absent under its name
+  f.print("kind,integrator,e_n,omega0_dt,stable\n");
   const IntegratorKind all[] = {IntegratorKind::SymplecticEuler, IntegratorKind::VelocityVerlet,
                                 IntegratorKind::AdamsBashforthMfix};
   int disagreements = 0;
   for (IntegratorKind integ : all) {
     for (int i = 0; i <= 60; ++i) { // the limit curve, e_n from 1e-3 to 1
       const double e = std::pow(10.0, -3.0 + 3.0 * i / 60.0);
-      fmt::print(f, "limit,{},{:.6g},{:.6g},\n", to_string(integ), e,
-                 stability_limit(integ, damping_ratio_from_restitution(e)));
+      f.print("limit,{},{:.6g},{:.6g},\n", to_string(integ), e,
+              stability_limit(integ, damping_ratio_from_restitution(e)));
     }
     for (double e : {1.0, 0.9, 0.7, 0.5, 0.3, 0.1, 0.03, 0.01, 0.001}) {
       const double limit = stability_limit(integ, damping_ratio_from_restitution(e));
       for (int j = 0; j < 24; ++j) {
         const double w_dt = 0.05 * std::pow(3.0 / 0.05, j / 23.0); // 0.05 to 3, log-spaced
         const bool stable = oscillation_stable(data_root, integ, w_dt, e);
-        fmt::print(f, "run,{},{:.6g},{:.6g},{}\n", to_string(integ), e, w_dt, stable ? 1 : 0);
+        f.print("run,{},{:.6g},{:.6g},{}\n", to_string(integ), e, w_dt, stable ? 1 : 0);
         // Disagreement only away from the curve: within 5 % of it either outcome is fair.
         if ((w_dt < 0.95 * limit && !stable) || (w_dt > 1.05 * limit && stable))
           ++disagreements;
       }
     }
   }
-  std::fclose(f);
+  f.commit();
   return disagreements;
 }
 

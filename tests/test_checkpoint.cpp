@@ -267,14 +267,29 @@ TEST(Checkpoint, ContactHistoryRotationAndAdamsBashforthRatesSurviveAResume) {
   resumed.restore(d.engine);
   run_to(resumed, last);
   expect_same_state(resumed.particles(), whole.particles(), fmt::format("resumed at {}", k));
-  // A resume that lost the histories ends elsewhere, so the comparison above can fail.
-  Engine<AdamsBashforthMfix> forgetful = history_engine();
-  EngineState lost = state;
-  for (HistoryTable& t : lost.contact_history)
-    std::fill(t.states.begin(), t.states.end(), 0.0);
-  forgetful.restore(lost);
-  run_to(forgetful, last);
-  EXPECT_FALSE(same_bits(forgetful.particles().position, whole.particles().position));
+  // A resume that lost any part of the state ends elsewhere, so the comparison above can fail:
+  // the contact histories, Adams-Bashforth's previous rates, the stored accelerations.
+  const auto ends_elsewhere = [&](const char* what, auto&& lose) {
+    Engine<AdamsBashforthMfix> forgetful = history_engine();
+    EngineState lost = state;
+    lose(lost);
+    forgetful.restore(lost);
+    run_to(forgetful, last);
+    EXPECT_FALSE(same_bits(forgetful.particles().position, whole.particles().position))
+        << "a resume without " << what << " ends in the same state";
+  };
+  ends_elsewhere("the contact histories", [](EngineState& s) {
+    for (HistoryTable& t : s.contact_history)
+      std::fill(t.states.begin(), t.states.end(), 0.0);
+  });
+  ends_elsewhere("the previous rates", [](EngineState& s) {
+    for (NamedArray& a : s.integrator)
+      a.values.clear(); // taken again from the current rates, as at a first step
+  });
+  ends_elsewhere("the accelerations", [](EngineState& s) {
+    for (Vec3& a : s.particles.acceleration)
+      a.setZero();
+  });
 }
 
 namespace {

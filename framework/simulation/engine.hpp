@@ -164,8 +164,10 @@ private:
       gas_->add_to(p_, threads_);
   }
 
-  // One step, fused or staged, and its health checks.
-  void advance(bool fused) {
+  // One step, fused or staged, and its health checks. Always inlined: left to GCC, the loop
+  // with an observer that reads a flag (vdem run's signal check) took DEM02's steps 1.4-1.7x as
+  // long as the plain loop in one build, 1.06-1.09x with it (BM_Dem02StepSignalChecked).
+  [[gnu::always_inline]] void advance(bool fused) {
     if constexpr (Integrator::staged) {
       if (fused) {
         const Health h = gas_ ? fused_step<true>() : fused_step<false>();

@@ -6,6 +6,7 @@
 #include "harness/stability_map.hpp"
 #include "harness/study.hpp"
 #include "harness/suite.hpp"
+#include "io/atomic_file.hpp"
 #include "io/checkpoint.hpp"
 #include "io/progress.hpp"
 #include "io/scene_outputs.hpp"
@@ -21,8 +22,8 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <optional>
+#include <sstream>
 
 namespace {
 
@@ -49,11 +50,7 @@ int write_ctest_script(const Registry& reg, const std::string& path, const std::
                        const std::string& root) {
   for (const auto& c : reg.cases())
     audit_case(*c);
-  std::ofstream out(path);
-  if (!out) {
-    fmt::print(stderr, "{}: cannot be created for writing\n", path);
-    return kBadInput;
-  }
+  std::ostringstream out; // written whole or not at all, below
   for (const auto& c : reg.cases()) {
     const auto test = [&](const std::string& name, const std::string& args) {
       out << fmt::format("add_test([=[{}]=] \"{}\" --data-root \"{}\" verify {})\n", name, exe,
@@ -82,6 +79,7 @@ int write_ctest_script(const Registry& reg, const std::string& path, const std::
       test(c->name() + ".sweep",
            fmt::format("{} --variant {} --sweep-only", c->name(), variants.front()));
   }
+  write_file_atomically(path, out.str());
   return 0;
 }
 

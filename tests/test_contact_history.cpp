@@ -137,7 +137,11 @@ TEST(ContactHistory, RebuildingEveryStepGivesTheTrajectoryOfNeverRebuilding) {
   const RunResult<SpringModel> never = run(kSpring, NeighborMethod::VerletList, 1.0, steps);
   EXPECT_EQ(every.rebuilds, steps + 1);
   EXPECT_EQ(never.rebuilds, 1);
-  EXPECT_GT(every.history_entries_touching, 10000u) << "contacts must last for this to test";
+  // Contact-steps summed over the run: this gas's trajectory depends on the compiler's
+  // rounding (the two searches agree bit for bit within one build), g++ 12 gives more than
+  // 10,000, clang 14 (the sanitize preset) 9,357; 5,000 still asks for contacts that last over
+  // many rebuilds (1.25 touching pairs or walls at every step on average).
+  EXPECT_GT(every.history_entries_touching, 5000u) << "contacts must last for this to test";
   ASSERT_EQ(every.end.size(), never.end.size());
   for (std::size_t i = 0; i < every.end.size(); ++i) {
     ASSERT_EQ(every.end.position[i], never.end.position[i]) << "particle " << i;

@@ -80,15 +80,16 @@ TEST(FallBound, PhysicalRunsOnSlopesAreNotStoppedAsUnstable) {
   for (const auto& [theta, sides] : {std::pair{2.0, false}, std::pair{3.0, false},
                                      std::pair{30.0, false}, std::pair{2.0, true}}) {
     SCOPED_TRACE(theta);
+    const double angle = theta; // a lambda may not capture a structured binding before clang 16
     Scene s = incline_scene(theta, sides);
     Simulation sim = compose(s);
     std::visit(
         [&](auto& e) {
           ASSERT_NO_THROW(e.run(s.end_time));
           const double t = e.time();
-          const double a = 9.81 * std::sin(theta * std::numbers::pi / 180.0);
-          const Vec3 down_slope(std::cos(theta * std::numbers::pi / 180.0), 0.0,
-                                -std::sin(theta * std::numbers::pi / 180.0));
+          const double a = 9.81 * std::sin(angle * std::numbers::pi / 180.0);
+          const Vec3 down_slope(std::cos(angle * std::numbers::pi / 180.0), 0.0,
+                                -std::sin(angle * std::numbers::pi / 180.0));
           EXPECT_NEAR(e.particles().velocity[0].dot(down_slope), a * t, 1e-3 * a * t);
         },
         sim);

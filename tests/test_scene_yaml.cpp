@@ -312,11 +312,13 @@ TEST(SceneYaml, LongValuesAreNotEchoedWhole) {
   // A 1 MB integrator name, key (explicit: a plain key has at most 1024 characters), material
   // name and number: each message stays short.
   const std::string huge(1'000'000, 'x');
-  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+  for (const auto& edit : std::vector<std::pair<std::string, std::string>>{
            {"integrator: velocity_verlet", "integrator: " + huge},
            {"end_time: 1.0", "end_time: 1.0\n? " + huge + "\n: 1"},
            {"material: glass}", "material: " + huge + "}"},
            {"k_n: 5.0e5", "k_n: " + huge}}) {
+    const std::string& from = edit.first; // not a structured binding: clang < 16 cannot
+    const std::string& to = edit.second;  // capture one in a lambda
     const std::string msg = error_of([&] { parse_scene(replace(kGood, from, to), "s.yaml"); });
     EXPECT_LT(msg.size(), 400u) << msg.substr(0, 400);
     EXPECT_NE(msg.find("... (1000000 characters)"), std::string::npos) << msg.substr(0, 400);
@@ -419,11 +421,13 @@ TEST(SceneYaml, InputsThatAreNotRegularFilesAreRefusedBeforeReading) {
   ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
   // Particle files: an endless device, a FIFO (opening it would wait for a writer), a
   // directory, a missing file.
-  for (const auto& [file, problem] : std::vector<std::pair<std::string, std::string>>{
+  for (const auto& item : std::vector<std::pair<std::string, std::string>>{
            {"/dev/zero", "'/dev/zero' is not a regular file"},
            {"fifo", "fifo' is not a regular file"},
            {".", "is a directory"},
            {"none.xyzr", "none.xyzr' cannot be opened for reading"}}) {
+    const std::string& file = item.first; // captured below: no structured binding (clang < 16)
+    const std::string& problem = item.second;
     const std::string msg = error_of([&] { load_scene(particle_file_scene(dir, file)); });
     EXPECT_NE(msg.find("particles.file: "), std::string::npos) << msg;
     EXPECT_NE(msg.find(problem), std::string::npos) << msg;

@@ -206,13 +206,14 @@ private:
     judge({ke2, too_fast});
   }
 
-  // One branch on the healthy path (NaN fails every comparison); the slow path says which check
-  // failed.
+  // One branch on the healthy path (NaN fails every comparison): the three tests are evaluated
+  // unconditionally and combined with '&', not '&&'; the slow path says which check failed.
   void judge(const Health& h) const {
     constexpr double kMax = std::numeric_limits<double>::max();
     const double ke = 0.5 * h.ke2;
-    const bool healthy = (ke <= std::min(limits_.max_kinetic_energy, kMax)) & !h.too_fast &
-                         (forces_->deepest_wall_overlap_ratio() < 1.0);
+    const bool bounded = ke <= std::min(limits_.max_kinetic_energy, kMax);
+    const bool inside = forces_->deepest_wall_overlap_ratio() < 1.0;
+    const bool healthy = bounded & !h.too_fast & inside;
     if (!healthy) [[unlikely]]
       diagnose(h);
   }

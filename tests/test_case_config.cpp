@@ -213,6 +213,28 @@ TEST(CaseConfig, BadFilesAreInputErrors) {
             std::string::npos);
 }
 
+// A sweep's points are its lists' cartesian product: a few short lists can ask for more points
+// than memory holds (20 lists of 10 values: 1e20, more than a 64-bit count). Refused before any
+// point is made, with the count, up to kMaxCasePoints.
+TEST(CaseConfig, ASweepOfTooManyPointsIsRefusedBeforeItIsMade) {
+  const std::string head = "name: T\nrequirement: r\nsource: s\nsweep:\n  label: 'p{a}'\n";
+  std::string big = head, huge = head;
+  for (char k = 'a'; k < 'a' + 5; ++k) // 10^5 points
+    big += std::string("  ") + k + ": [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]\n";
+  for (char k = 'a'; k < 'a' + 20; ++k) // 10^20: the product overflows 64 bits
+    huge += std::string("  ") + k + ": [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]\n";
+  EXPECT_NE(
+      error_of([&] { load("big_sweep", big); }).find("sweep: 100000 points, more than the 10000"),
+      std::string::npos);
+  EXPECT_NE(error_of([&] { load("huge_sweep", huge); }).find("more than the 10000"),
+            std::string::npos);
+  // At the bound it is read (10^4 points with distinct labels).
+  std::string at = "name: T\nrequirement: r\nsource: s\nsweep:\n  label: 'p{a}{b}{c}{d}'\n";
+  for (char k = 'a'; k < 'a' + 4; ++k)
+    at += std::string("  ") + k + ": [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]\n";
+  EXPECT_EQ(load("at_bound", at).points().size(), kMaxCasePoints);
+}
+
 TEST(CaseConfig, ADuplicateKeyInAnyMappingIsAnInputError) {
   // yaml-cpp keeps both and a lookup finds the first: the second would be ignored silently.
   const std::string head = "name: T\nrequirement: r\nsource: s\n";

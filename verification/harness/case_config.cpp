@@ -317,6 +317,15 @@ CaseConfig CaseConfig::load_file(const std::string& data_root, const std::string
     }
     if (lists.empty())
       r.fail("sweep", "needs at least one list besides label", sweep);
+    // The product is counted before any point is made: a few short lists can ask for more
+    // points than memory holds, or than a 64-bit count (a double holds it, exactly up to 2^53).
+    double count = 1.0;
+    for (const auto& list : lists)
+      count *= static_cast<double>(list.second.size());
+    if (count > static_cast<double>(kMaxCasePoints))
+      r.fail("sweep",
+             fmt::format("{} points, more than the {} a case may have", count, kMaxCasePoints),
+             sweep);
     // The cartesian product, the first list outermost.
     std::vector<std::size_t> index(lists.size(), 0);
     for (;;) {

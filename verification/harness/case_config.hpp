@@ -21,6 +21,10 @@
 
 namespace vdem::verification {
 
+// The most points a case may have (a sweep's cartesian product): every case of the project has
+// fewer than 100, and `vdem verify` runs each point.
+constexpr std::size_t kMaxCasePoints = 10000;
+
 class CaseConfig {
 public:
   // Reads data_root/verification/cases/<folder>/case.yaml.

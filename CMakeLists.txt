@@ -53,3 +53,9 @@ add_subdirectory(verification)
 add_subdirectory(apps)
 add_subdirectory(tests)
 add_subdirectory(bench)
+
+# libFuzzer targets (fuzz/, doc/reliability.md): clang only, through the `fuzz` preset.
+option(VDEM_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
+if(VDEM_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -246,3 +246,9 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME layers.includes_go_down_only
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/layers/check_layers.py)
 set_tests_properties(layers.includes_go_down_only PROPERTIES LABELS unit)
+
+# The fuzzers' dictionary lists the scene keys io/scene_yaml.cpp allows, regenerated from it
+# (tools/fuzz/make_dict.py): a key added to the loader and not to fuzz/scene.dict fails here.
+add_test(NAME fuzz.scene_dict_up_to_date
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/fuzz/make_dict.py --check)
+set_tests_properties(fuzz.scene_dict_up_to_date PROPERTIES LABELS unit)

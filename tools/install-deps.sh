@@ -15,6 +15,9 @@ packages=(
   paraview-dev              # VTK (ParaView's build of it) for writing .vtp/.pvd
   paraview python3-paraview # ParaView and pvbatch, to open and render what we write
   xvfb xauth                # headless rendering: xvfb-run pvbatch ...
+  clang libclang-rt-14-dev  # the sanitize and fuzz presets: ASan, UBSan (float-cast-overflow), libFuzzer
+  libomp-14-dev             # OpenMP for clang's builds
+  llvm                      # llvm-symbolizer (sanitizer stack traces), llvm-cov (fuzz coverage)
 )
 
 # --bench: also the peers the benchmarks race (LAMMPS, with MPI for 2 ranks).

@@ -68,7 +68,8 @@ template <class E> void run_to(E& e, long steps) {
 
 // A bed of unequal spheres thrown about in a box under gravity: pair and wall contacts, and
 // motion enough for the Verlet list to be rebuilt many times.
-std::string bed_scene(const std::string& integrator, int n) {
+std::string bed_scene(const std::string& integrator, int n,
+                      const std::string& contact = "{k_n: 200, e_n: 0.7}") {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<std::pair<Vec3, double>> placed;
@@ -89,7 +90,7 @@ std::string bed_scene(const std::string& integrator, int n) {
   }
   return fmt::format(R"(gravity: [0.3, -0.2, -9.81]
 materials: [{{name: m, density: 2500}}]
-contact: {{k_n: 200, e_n: 0.7}}
+contact: {}
 walls: [{{box: {{min: [0, 0, 0], max: [0.01, 0.01, 0.01]}}}}]
 neighbor_search: {{method: verlet_list}}
 particles:
@@ -97,7 +98,7 @@ particles:
 time_step: {{fraction_of_collision_time: 0.02}}
 end_time: 1.0
 )",
-                     particles, integrator);
+                     contact, particles, integrator);
 }
 
 std::string bounce_scene(const std::string& integrator) {
@@ -182,6 +183,17 @@ TEST(Checkpoint, ResumedBedOnAVerletListIsBitIdenticalForEveryIntegrator) {
     expect_resume_is_bit_identical(bed_scene(integ, 40), fmt::format("bed_{}", integ), 1500, true);
 }
 
+TEST(Checkpoint, FrictionalBedResumesBitIdenticallyWithItsHistoryAndSpins) {
+  // The scene laws' own history: linear friction with rolling resistance (EPSD), and Mindlin,
+  // whose tangential displacements and rolling springs, with the spins, must all come back.
+  const std::string linear = "{k_n: 200, e_n: 0.7, tangential: {law: linear, k_t_ratio: 0.4, "
+                             "damping: 0.5, friction: 0.5}, rolling: {law: epsd, friction: 0.1, "
+                             "damping: 0.3}}";
+  for (const char* integ : {"symplectic_euler", "velocity_verlet", "adams_bashforth_mfix"})
+    expect_resume_is_bit_identical(bed_scene(integ, 40, linear),
+                                   fmt::format("friction_bed_{}", integ), 1500, true);
+}
+
 namespace {
 
 // The test law of test_contact_history.cpp: a tangential spring on the accumulated sliding
@@ -194,6 +206,7 @@ struct HistorySpring {
   static constexpr bool has_state = true;
   static constexpr bool exerts_torque = true;
   double k_t = 100.0;
+  template <bool kEnergies>
   void add(const ContactGeometry& g, double, State& s, double dt, ContactResult& out) const {
     const Vec3 vt = g.relative_velocity - g.relative_velocity.dot(g.normal) * g.normal;
     s.xi += vt * dt;
@@ -204,7 +217,7 @@ struct HistorySpring {
     out.torque_i += (-g.lever_i * g.normal).cross(ft);
     out.torque_j += (g.lever_j * g.normal).cross(-ft);
   }
-  double frequency_ratio() const { return 0.0; }
+  double frequency_ratio(const PairProperties&) const { return 0.0; }
 };
 using HistoryModel = ContactModel<LinearSpringDashpot, HistorySpring>;
 

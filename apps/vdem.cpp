@@ -444,12 +444,17 @@ int main(int argc, char** argv) {
         return kBadInput;
       }
       audit_case(*sc);
-      std::vector<std::string> integs = integrator_names();
-      if (!expect_integrator.empty())
-        integs = {expect_integrator};
       const std::vector<StudySpec> studies = select_studies(*sc, study_variant);
       bool ok = true;
       for (const StudySpec& spec : studies) {
+        // The integrators the study expects an order of (a case may refuse one: DEM04's friction
+        // has history, which event_rk4 cannot carry yet), else every one.
+        std::vector<std::string> integs;
+        for (const std::string& name : integrator_names())
+          if (spec.expected_order.empty() || spec.expected_order.count(name))
+            integs.push_back(name);
+        if (!expect_integrator.empty())
+          integs = {expect_integrator};
         // --check-order judges errors only: one run per step, no warm-up for the timing.
         const StudyResult r = run_study(*sc, spec, integs, expect_integrator.empty() ? repeats : 0,
                                         study_quiet ? nullptr : stderr);

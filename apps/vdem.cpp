@@ -451,8 +451,15 @@ int main(int argc, char** argv) {
       bool ok = true;
       for (const StudySpec& spec : studies) {
         // --check-order judges errors only: one run per step, no warm-up for the timing.
-        const StudyResult r = run_study(*sc, spec, integs, expect_integrator.empty() ? repeats : 0,
-                                        study_quiet ? nullptr : stderr);
+        // A study that names its integrators runs those (DEM05's friction refuses event_rk4).
+        std::vector<std::string> run_integs;
+        for (const std::string& i : integs)
+          if (!expect_integrator.empty() || spec.expected_order.empty() ||
+              spec.expected_order.count(i))
+            run_integs.push_back(i);
+        const StudyResult r =
+            run_study(*sc, spec, run_integs, expect_integrator.empty() ? repeats : 0,
+                      study_quiet ? nullptr : stderr);
         // One file per study: out/study/CASE-study.csv, CASE-VARIANT-study.csv for a variant
         // other than the first; --csv names a lone study's file, and the first of several (the
         // others add -VARIANT before the extension).

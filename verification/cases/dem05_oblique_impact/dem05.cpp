@@ -1,0 +1,404 @@
+// DEM05, MFIX's oblique impact (Kharaz, Gorham and Salman 2001): an alumina sphere strikes a
+// wall at 3.9 m/s and angles of 0 to 65 degrees from
+// the normal, with Coulomb friction, without gravity. The rebound angle, the spin and the
+// tangential restitution are checked against an independent fine integration of the same contact
+// at every angle and against rigid-body theory where the contact slides throughout; MFIX's table
+// and Kharaz et al.'s measurements are reported beside them (validation, no verdict). README.md
+// beside this file says why each limit is what it is.
+#include "analytic/impact.hpp"
+#include "analytic/oblique_impact.hpp"
+#include "contact/hertz.hpp"
+#include "contact/tangential.hpp"
+#include "harness/case_config.hpp"
+#include "harness/mfix_table.hpp"
+#include "harness/sums.hpp" // kinetic_energy
+#include "io/scene_yaml.hpp"
+#include "simulation/simulation.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <optional>
+
+namespace vdem::verification {
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// The observables of one impact, in the contact's frame: n from the partner to sphere 1, t along
+// the incident tangential velocity, spins along n x t (analytic/oblique_impact.hpp).
+struct Observed {
+  double v_n = 0, v_t = 0, w1 = 0;
+  double centre_angle = 0, contact_point_angle = 0; // deg
+  double energy_in = 0, energy_out = 0;             // J
+  bool separated = false;
+};
+
+// Quantity ids of a point's table (README.md lists them).
+enum Row {
+  kCentreAngle = 1, // rebound angle of the centre, deg
+  kContactAngle,    // rebound angle of the contact point, deg
+  kSpin,            // r w' / v
+  kTangentialRatio, // v_t' / v_t
+  kNormalRatio,     // v_n' / v_n
+  kMfixCentreAngle, // MFIX's published rebound angle (reference column), deg
+  kExperimentAngle, // Kharaz et al., interpolated to this angle, deg
+  kRigidTangential, // v_t' / v against rigid-body theory (sliding throughout only)
+  kStudyNormal,     // v_n' / v, a study's error rows (9-11)
+  kStudyTangential, // v_t' / v
+  kStudySpin,       // r w' / v
+};
+
+struct Setup {
+  bool hertz = false;
+  double theta = 0;  // rad
+  double speed = 0;  // of sphere 1 relative to its partner, m/s
+  double radius = 0; // m
+  Vec3 n, t, axis;   // the wall's normal, the tangent, n x t
+  Scene scene;
+  analytic::ObliqueContact contact;
+  analytic::Sphere a, b;
+  analytic::Incidence in;
+  double reference_steps = 0;
+  std::optional<double> mfix_angle;       // deg
+  std::optional<double> experiment_angle; // deg, interpolated
+  double tol_reference = 0, tol_angle = 0, tol_spin = 0, tol_ratio = 0, tol_normal = 0,
+         tol_rigid = 0, tol_energy = 0;
+};
+
+// A unit vector normal to n.
+Vec3 tangent_to(const Vec3& n) {
+  const Vec3 e = std::abs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+  return n.cross(e).normalized();
+}
+
+double rotational_energy(const Particles& p) {
+  double e = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    e += 0.5 * 0.4 * p.mass[i] * p.radius[i] * p.radius[i] * p.angular_velocity[i].squaredNorm();
+  return e;
+}
+
+class Dem05 final : public ConfiguredCase {
+public:
+  using ConfiguredCase::ConfiguredCase;
+
+  PointRun prepare(const Point& point, const std::string& v) const override {
+    return prepare_with(point, v, c_.integrator(v, "integrator"), std::nullopt);
+  }
+
+  StudyRun study_run(const Point& point, const std::string& v, const std::string& integrator,
+                     double fraction) const override {
+    const auto kind = integrator_from_string(integrator);
+    if (!kind)
+      throw std::invalid_argument("unknown integrator '" + integrator + "'");
+    // Where in a step the sphere touches and leaves the wall decides much of a classic scheme's
+    // error (the force's slope jumps there), so one run's error swings by 100x between
+    // neighbouring steps. Each step is run with the first touch at 4 phases of the step; the
+    // errors are the worst over them (the envelope the order is fitted to).
+    StudyRun out{integrator, fraction, 0.0, 0, 0, 0.0, 0.0, 0.0};
+    constexpr int kPhases = 4;
+    for (int k = 0; k < kPhases; ++k) {
+      const PointResult r = prepare_with(point, v, *kind, fraction, double(k) / kPhases)();
+      out.dt = r.stats.dt;
+      out.steps += r.stats.steps;
+      out.force_evaluations += r.stats.force_evaluations;
+      out.wall_seconds += r.stats.wall_seconds;
+      // Errors of v_n', v_t' and r w' against the fine integration, in units of the speed
+      // (the table's rows 9-11, which only a study fills).
+      double sum2 = 0;
+      int count = 0;
+      for (const auto& row : r.table.rows)
+        if (row[0] >= double(kStudyNormal)) {
+          const double e = std::abs(row[1] - row[2]);
+          out.max_error = std::max(out.max_error, e);
+          sum2 += e * e;
+          ++count;
+        }
+      out.rms_error = std::max(out.rms_error, count ? std::sqrt(sum2 / count) : 0.0);
+    }
+    return out;
+  }
+
+private:
+  // fraction: the step as a fraction of the collision time (a study), else the variant's
+  // steps_per_contact.
+  // phase: the first touch is this fraction of a step later than with the set-up's gap.
+  PointRun prepare_with(const Point& point, const std::string& v, IntegratorKind integrator,
+                        std::optional<double> fraction, double phase = 0.0) const {
+    Setup u;
+    const std::string law = point.option("law");
+    if (law != "lsd" && law != "hertz")
+      throw InputError(
+          c_.file(), point.origin + ".law",
+          fmt::format("must be lsd or hertz, got '{}' (point '{}')", law, point.label));
+    u.hertz = law == "hertz";
+    const double theta_deg = point.value("theta");
+    if (!(theta_deg >= 0.0 && theta_deg < 90.0))
+      throw InputError(
+          c_.file(), point.origin + ".theta",
+          fmt::format("must be in [0, 90) degrees, got {} (point '{}')", theta_deg, point.label));
+    u.theta = theta_deg * kDeg;
+
+    u.radius = c_.positive(v, "sphere.radius");
+    const double density = c_.positive(v, "sphere.density");
+    const double youngs = c_.positive(v, "sphere.youngs_modulus");
+    const double poisson = c_.number(v, "sphere.poisson_ratio");
+    u.speed = c_.positive(v, "sphere.speed");
+    const double wall_youngs = c_.positive(v, "wall.youngs_modulus");
+    const double wall_poisson = c_.number(v, "wall.poisson_ratio");
+    const std::vector<double> normal = c_.numbers(v, "normal");
+    if (normal.size() != 3 || !(Vec3(normal[0], normal[1], normal[2]).norm() > 0.0))
+      throw InputError(c_.file(), "settings.normal", "must be a nonzero vector [x, y, z]");
+    const double mu = c_.positive(v, "friction");
+    const double k_n = c_.positive(v, "lsd.k_n"), k_t = c_.positive(v, "lsd.k_t");
+    // The step: a study's fraction of the contact time, MFIX's rule (its particle-particle
+    // collision time / 50), or the contact time over steps_per_contact.
+    bool mfix_rule = false;
+    double steps = 0;
+    if (fraction) {
+      steps = 1.0 / *fraction;
+    } else if (c_.has(v, "time_step.rule")) {
+      if (c_.text(v, "time_step.rule") != "mfix")
+        throw InputError(c_.file(), "time_step.rule", "must be mfix (or give steps_per_contact)");
+      mfix_rule = true;
+    } else {
+      steps = c_.positive(v, "time_step.steps_per_contact");
+    }
+    u.reference_steps = c_.positive(v, "reference_steps_per_scale");
+    u.tol_reference = c_.tolerance(v, "reference_convergence");
+    u.tol_angle = c_.tolerance(v, "rebound_angle_deg");
+    u.tol_spin = c_.tolerance(v, "spin_over_speed");
+    u.tol_ratio = c_.tolerance(v, "tangential_restitution");
+    u.tol_normal = c_.tolerance(v, "normal_restitution");
+    u.tol_rigid = c_.tolerance(v, "rigid_tangential_over_speed");
+    u.tol_energy = c_.tolerance(v, "energy_relative");
+    read_published(v, u, theta_deg);
+
+    Scene s;
+    s.source = c_.file();
+    s.materials = {{"alumina", density, youngs, poisson, std::nullopt, std::nullopt}};
+    s.contact.law = u.hertz ? NormalLaw::Hertz : NormalLaw::LinearSpringDashpot;
+    s.contact.e_n = s.contact.e_n_wall = 1.0; // MFIX: no damping
+    s.contact.end_of_contact = EndOfContact::Pull;
+    s.contact.wall_youngs_modulus = wall_youngs;
+    s.contact.wall_poisson_ratio = wall_poisson;
+    TangentialSpec& ts = s.contact.tangential;
+    ts.law = u.hertz ? TangentialLaw::Mindlin : TangentialLaw::Linear;
+    ts.friction = mu;
+    if (!u.hertz) {
+      s.contact.k_n = s.contact.k_n_wall = k_n;
+      ts.k_t = k_t;
+    }
+    s.threads = 1;
+    s.integrator = integrator;
+
+    Scene one = s; // the mass as the framework computes it
+    one.particles = {{Vec3::Zero(), Vec3::Zero(), u.radius, 0}};
+    const double mass = make_particles(one).mass[0];
+    u.a = {mass, u.radius};
+    u.b = analytic::wall();
+    const double m_eff = analytic::effective_mass(u.a, u.b);
+    const double r_eff = analytic::effective_radius(u.a, u.b);
+    const double e_star = effective_modulus(youngs, poisson, wall_youngs, wall_poisson);
+    const double g_star = effective_shear_modulus(youngs, poisson, wall_youngs, wall_poisson);
+    u.contact.hertz = u.hertz;
+    u.contact.k_n = k_n;
+    u.contact.k_t = k_t;
+    u.contact.e_star = e_star;
+    u.contact.g_star = g_star;
+    u.contact.e_n = 1.0;
+    u.contact.mu = mu;
+    u.contact.end = EndOfContact::Pull;
+    u.in = {u.speed * std::cos(u.theta), u.speed * std::sin(u.theta), 0.0, 0.0};
+
+    // The step: the contact time at the full speed (head on, the shortest), over steps.
+    const double tc = u.hertz ? analytic::hertz_impact(u.speed, m_eff, r_eff, e_star).contact_time
+                              : std::numbers::pi * std::sqrt(m_eff / k_n);
+    // MFIX's rule for the linear law is the framework's; Hertz has no fixed collision time, so
+    // there the stand-in is the elastic duration of two such spheres at the speed, over 50.
+    const double tc_pair =
+        analytic::hertz_impact(u.speed, 0.5 * mass, 0.5 * u.radius,
+                               effective_modulus(youngs, poisson, youngs, poisson))
+            .contact_time;
+    s.time_step = !mfix_rule ? TimeStepSpec{TimeStepSpec::Kind::Value, tc / steps}
+                  : u.hertz  ? TimeStepSpec{TimeStepSpec::Kind::Value, tc_pair / 50.0}
+                             : TimeStepSpec{TimeStepSpec::Kind::MfixRule, 0.0};
+
+    u.n = Vec3(normal[0], normal[1], normal[2]).normalized();
+    u.t = tangent_to(u.n);
+    u.axis = u.n.cross(u.t);
+    const double shift = phase > 0.0 ? phase * u.speed * std::cos(u.theta) * tc / steps : 0.0;
+    const double gap = 0.01 * u.radius + shift;
+    const Vec3 vel = u.speed * (std::sin(u.theta) * u.t - std::cos(u.theta) * u.n);
+    s.walls = {{Vec3::Zero(), u.n, "wall"}};
+    s.particles = {{(u.radius + gap) * u.n, vel, u.radius, 0}};
+    // Approach, the contact (Hertz lasts longer at the smaller normal speed, as v_n^(-1/5)),
+    // and as long again apart.
+    const double v_n = u.speed * std::cos(u.theta);
+    s.end_time = 2.0 * gap / v_n + 3.0 * tc * std::pow(u.speed / v_n, 0.2);
+    validate_scene(s);
+    u.scene = std::move(s);
+    const bool study = fraction.has_value();
+    return [this, point, u, study] { return execute(point, u, study); };
+  }
+
+  // MFIX's rebound angle at this angle (the part-wall column of the law's block) and Kharaz
+  // et al.'s measurement interpolated linearly to it (inside the measured range only).
+  void read_published(const std::string& v, Setup& u, double theta_deg) const {
+    const std::string path = c_.data_file(v, "mfix_table");
+    const std::vector<MfixBlock> blocks = read_mfix_table(path);
+    // The file holds three blocks in order: the experiment (2 columns), LSD and Hertz (angle,
+    // part-part, part-wall).
+    if (blocks.size() != 3 || blocks[0].rows.empty() || blocks[0].rows[0].size() != 2 ||
+        blocks[1].rows.size() != blocks[2].rows.size() || blocks[1].rows.empty() ||
+        blocks[1].rows[0].size() != 3)
+      throw InputError(path, "(document)",
+                       "expected DEM05's three blocks: experiment (2 columns), then the linear "
+                       "and the Hertz model (3 columns each)");
+    const MfixBlock& model = blocks[u.hertz ? 2 : 1];
+    for (const auto& row : model.rows)
+      if (row.size() == 3 && std::abs(row[0] - theta_deg) < 1e-9)
+        u.mfix_angle = row[2];
+    const auto& exp = blocks[0].rows;
+    for (std::size_t i = 0; i + 1 < exp.size(); ++i)
+      if (theta_deg >= exp[i][0] && theta_deg <= exp[i + 1][0]) {
+        const double f = (theta_deg - exp[i][0]) / (exp[i + 1][0] - exp[i][0]);
+        u.experiment_angle = exp[i][1] + f * (exp[i + 1][1] - exp[i][1]);
+      }
+  }
+
+  Observed simulate(const Setup& u, PointResult& result) const {
+    Observed o;
+    const Scene& s = u.scene;
+    Simulation sim = compose(s);
+    const auto start = std::chrono::steady_clock::now();
+    std::visit(
+        [&](auto& engine) {
+          const Particles& p0 = engine.particles();
+          o.energy_in = kinetic_energy(p0) + rotational_energy(p0);
+          engine.run(s.end_time);
+          const Particles& p = engine.particles();
+          const Vec3 rel = p.velocity[0];
+          o.v_n = rel.dot(u.n);
+          o.v_t = rel.dot(u.t);
+          o.w1 = p.angular_velocity[0].dot(u.axis);
+          o.energy_out = kinetic_energy(p) + rotational_energy(p);
+          const double gap = p.position[0].dot(u.n) - u.radius;
+          o.separated = gap > 0.0 && o.v_n > 0.0;
+          result.stats = {engine.dt(), engine.steps(), 0.0, engine.integrator_name(),
+                          engine.force_evaluations()};
+        },
+        sim);
+    result.stats.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double slip = o.v_t - u.radius * o.w1;
+    o.centre_angle = std::atan2(o.v_t, o.v_n) / kDeg;
+    o.contact_point_angle = std::atan2(slip, o.v_n) / kDeg;
+    return o;
+  }
+
+  PointResult execute(const Point& point, const Setup& u, bool study) const {
+    PointResult result;
+    result.point = point;
+    result.table.columns = {"quantity", "simulated", "reference", "difference"};
+    const Observed o = simulate(u, result);
+    const auto row = [&](Row id, double sim, double ref) {
+      result.table.rows.push_back({double(id), sim, ref, sim - ref});
+    };
+    result.checks.push_back(is_true("the impact has ended: apart and separating", o.separated,
+                                    "the run lasts the approach, 3 contact times and more"));
+
+    // The reference: the fine integration at N and 2N steps per scale, its change bounding its
+    // own error.
+    const auto coarse =
+        analytic::integrate_oblique_impact(u.contact, u.a, u.b, u.in, u.reference_steps);
+    const auto ref =
+        analytic::integrate_oblique_impact(u.contact, u.a, u.b, u.in, 2.0 * u.reference_steps);
+    const double v = u.speed, r = u.radius;
+    const double change =
+        std::max({std::abs(coarse.v_n - ref.v_n) / v, std::abs(coarse.v_t - ref.v_t) / v,
+                  std::abs(r * (coarse.w1 - ref.w1)) / v});
+    result.checks.push_back(
+        at_most("fine integration: change of v_n', v_t', r w' (/ v) from N to 2N steps", change,
+                u.tol_reference, "its own error, far below the limits (README)"));
+
+    const double ref_centre = ref.centre_angle / kDeg, ref_contact = ref.contact_point_angle / kDeg;
+    row(kCentreAngle, o.centre_angle, ref_centre);
+    row(kContactAngle, o.contact_point_angle, ref_contact);
+    row(kSpin, r * o.w1 / v, r * ref.w1 / v);
+    const bool has_vt = u.in.v_t > 0.0;
+    if (has_vt)
+      row(kTangentialRatio, o.v_t / u.in.v_t, ref.v_t / u.in.v_t);
+    row(kNormalRatio, o.v_n / u.in.v_n, ref.v_n / u.in.v_n);
+    if (u.mfix_angle)
+      row(kMfixCentreAngle, o.centre_angle, *u.mfix_angle);
+    if (u.experiment_angle)
+      row(kExperimentAngle, o.centre_angle, *u.experiment_angle);
+
+    if (study) { // the study's error rows only; no verdicts
+      row(kStudyNormal, o.v_n / v, ref.v_n / v);
+      row(kStudyTangential, o.v_t / v, ref.v_t / v);
+      row(kStudySpin, r * o.w1 / v, r * ref.w1 / v);
+      return result;
+    }
+
+    result.checks.push_back(within("rebound angle of the centre (deg) vs the fine integration",
+                                   o.centre_angle, ref_centre, u.tol_angle, "row 1"));
+    result.checks.push_back(within("rebound angle of the contact point (deg) vs the integration",
+                                   o.contact_point_angle, ref_contact, u.tol_angle, "row 2"));
+    result.checks.push_back(within("spin r w' / v vs the fine integration", r * o.w1 / v,
+                                   r * ref.w1 / v, u.tol_spin, "row 3"));
+    if (has_vt)
+      result.checks.push_back(within("tangential restitution v_t' / v_t vs the fine integration",
+                                     o.v_t / u.in.v_t, ref.v_t / u.in.v_t, u.tol_ratio, "row 4"));
+    else // head on: no tangential force may arise
+      result.checks.push_back(at_most("head on: |v_t'| / v", std::abs(o.v_t) / v, u.tol_ratio,
+                                      "row 4: no friction without slip"));
+    result.checks.push_back(within("normal restitution v_n' / v_n vs the fine integration (e = 1)",
+                                   o.v_n / u.in.v_n, ref.v_n / u.in.v_n, u.tol_normal, "row 5"));
+    // Mindlin's stiffness on the whole displacement gains energy while loading (doc/physics.md
+    // section 10), so the loss is compared with the integration's, not with zero.
+    result.checks.push_back(within(
+        "energy after / before - 1 vs the fine integration", o.energy_out / o.energy_in - 1.0,
+        ref.energy_out / ref.energy_in - 1.0, u.tol_energy, "the same contact, the same loss"));
+
+    // Sliding throughout: rigid-body theory is exact for v_t' (the bound's impulse is the whole
+    // normal impulse, doc/physics.md section 10), and bounds the spin (the lever is r - delta/2).
+    const auto rigid = analytic::rigid_oblique_impact(u.a, u.b, u.in, u.contact.mu, 1.0);
+    if (rigid.slides_throughout) {
+      // The normal impulse is the simulated one: m* (v_n + v_n').
+      const double vt_rigid = u.in.v_t - u.contact.mu * (u.in.v_n + o.v_n);
+      result.table.rows.push_back(
+          {double(kRigidTangential), o.v_t / v, vt_rigid / v, (o.v_t - vt_rigid) / v});
+      result.checks.push_back(within("sliding throughout: v_t' / v vs rigid-body theory", o.v_t / v,
+                                     vt_rigid / v, u.tol_rigid, "row 8"));
+      result.checks.push_back(within("sliding throughout: the reference's v_t' vs rigid theory",
+                                     ref.v_t / v, rigid.v_t / v, u.tol_reference,
+                                     "the two references agree"));
+      // Spin between rigid (1 - delta_max / (2 r)) and rigid, with the integrator's allowance.
+      const double w_rigid = rigid.w1 * r / v;
+      const double w_low = w_rigid * (1.0 - ref.max_overlap / (2.0 * r));
+      result.checks.push_back(at_most("sliding throughout: r w' / v below rigid theory",
+                                      r * o.w1 / v - w_rigid, u.tol_spin,
+                                      "the lever r - delta/2 is shorter than r"));
+      result.checks.push_back(at_least("sliding throughout: r w' / v above rigid (1 - d_max/2r)",
+                                       r * o.w1 / v - w_low, -u.tol_spin,
+                                       "the lever is at least r - delta_max / 2"));
+    }
+    return result;
+  }
+};
+
+} // namespace
+
+std::unique_ptr<Case> make_case_dem05_oblique_impact(CaseConfig config) {
+  return std::make_unique<Dem05>(std::move(config));
+}
+
+} // namespace vdem::verification

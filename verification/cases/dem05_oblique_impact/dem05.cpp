@@ -153,8 +153,9 @@ private:
     const double wall_youngs = c_.positive(v, "wall.youngs_modulus");
     const double wall_poisson = c_.number(v, "wall.poisson_ratio");
     const std::vector<double> normal = c_.numbers(v, "normal");
-    if (normal.size() != 3 || !(Vec3(normal[0], normal[1], normal[2]).norm() > 0.0))
-      throw InputError(c_.file(), "settings.normal", "must be a nonzero vector [x, y, z]");
+    if (normal.size() != 3 || !(Vec3(normal[0], normal[1], normal[2]).norm() > 0.0) ||
+        !std::isfinite(Vec3(normal[0], normal[1], normal[2]).norm()))
+      throw InputError(c_.file(), "settings.normal", "must be a finite nonzero vector [x, y, z]");
     const double mu = c_.positive(v, "friction");
     const double k_n = c_.positive(v, "lsd.k_n"), k_t = c_.positive(v, "lsd.k_t");
     // The step: a study's fraction of the contact time, MFIX's rule (its particle-particle
@@ -165,7 +166,8 @@ private:
       steps = 1.0 / *fraction;
     } else if (c_.has(v, "time_step.rule")) {
       if (c_.text(v, "time_step.rule") != "mfix")
-        throw InputError(c_.file(), "time_step.rule", "must be mfix (or give steps_per_contact)");
+        throw InputError(c_.file(), "time_step.rule (variant " + v + ")",
+                         "must be mfix, or give time_step.steps_per_contact instead");
       mfix_rule = true;
     } else {
       steps = c_.positive(v, "time_step.steps_per_contact");

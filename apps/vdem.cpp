@@ -129,13 +129,15 @@ template <class Engine> void print_summary(const Engine& e, double seconds) {
                p.velocity[i].y(), p.velocity[i].z());
 }
 
-// Scene state -> a new Scene starting from it (positions and velocities), so that every timed
-// configuration starts from the same settled state.
+// Scene state -> a new Scene starting from it (positions, velocities, spins), so that every timed
+// configuration starts from the same settled state. Contact history is not carried over.
 Scene scene_from_state(const Scene& base, const Particles& p) {
   Scene s = base;
   for (std::size_t i = 0; i < p.size(); ++i) {
     s.particles[i].position = p.position[i];
     s.particles[i].velocity = p.velocity[i];
+    if (p.rotates()) // a frictional bed's spins; its contacts' tangential springs restart at zero
+      s.particles[i].angular_velocity = p.angular_velocity[i];
   }
   s.allow_initial_overlap = true; // a settled bed touches its walls, its particles each other
   return s;

@@ -113,3 +113,37 @@ TEST(TrajectoryCsv, WriteErrorsNameTheFile) {
     EXPECT_EQ(message(frames), "/dev/full: cannot be written: No space left on device")
         << frames << " frames";
 }
+
+TEST(TrajectoryCsv, RotatingParticlesGetSpinColumnsAfterTheOthers) {
+  // A scene whose particles rotate writes wx, wy, wz (17 digits) after the contact count; one
+  // that does not keeps the nine columns.
+  const std::string path = temp_file("spin.csv");
+  Particles p;
+  p.add(Vec3(1, 2, 3), Vec3(4, 5, 6), 0.1, 1000, 0, 7);
+  p.enable_rotation();
+  p.angular_velocity[0] = Vec3(-1.0 / 3.0, 0.0, 250.5);
+  {
+    TrajectoryCsvWriter w(path);
+    w.write(0.0, p);
+  }
+  const auto lines = lines_of(path);
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[0], "time,id,x,y,z,vx,vy,vz,contacts,wx,wy,wz");
+  const auto f = fields(lines[1]);
+  ASSERT_EQ(f.size(), 12u);
+  EXPECT_EQ(f[8], "0");
+  EXPECT_EQ(std::strtod(f[9].c_str(), nullptr), -1.0 / 3.0);
+  EXPECT_EQ(f[10], "0");
+  EXPECT_EQ(f[11], "250.5");
+}
+
+TEST(TrajectoryCsv, AFileClosedBeforeAnyFrameStillHasItsHeader) {
+  const std::string path = temp_file("empty.csv");
+  {
+    TrajectoryCsvWriter w(path);
+    w.close();
+  }
+  const auto lines = lines_of(path);
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(lines[0], "time,id,x,y,z,vx,vy,vz,contacts");
+}

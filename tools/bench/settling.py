@@ -4,12 +4,20 @@
     tools/bench/settling.py                      # N = 10,000, landing segment (steps 20k-30k)
     tools/bench/settling.py --segment settled    # the settled bed (steps 50k-60k)
     tools/bench/settling.py --n 50000            # L = 45 d
+    tools/bench/settling.py --mu 0.5             # with friction (below)
 
 Scene and LAMMPS inputs: bench/settling/ (copied from the project's shared bench-settling
 definition). Both codes start from the same generated lattice, settle untimed to the start of
 the segment, then time the segment: vdem by `vdem bench` for each neighbour search and thread
 count, LAMMPS by its own loop timer on 1 and 2 MPI ranks. Prints particle-steps per second and
 the ratios. Needs the Debian packages lammps and openmpi-bin (tools/install-deps.sh --bench).
+
+--mu MU adds friction to every contact, pair and wall, in both codes: vdem's linear tangential
+law with k_t = 2/7 k_n (LAMMPS' default for its older pair gran/hooke/history) and no
+tangential dashpot; LAMMPS' `tangential linear_history k_t 0 MU` (bench/settling/
+common_friction.lmp). The two bound the tangential force differently while the normal force
+pulls (vdem: its spring part, LAMMPS: |F_n|) and take the lever at r - delta/2 (vdem) or r
+(LAMMPS' walls): the same cost per contact, not the same trajectories.
 """
 import argparse
 import json
@@ -39,15 +47,19 @@ def run(cmd, cwd, log):
     return open(log).read()
 
 
-def lammps(work, data, p, L, settle, steps, ranks):
+def lammps(work, data, p, L, settle, steps, ranks, mu):
     lmp = shutil.which("lmp")
     if not lmp:
         sys.exit("settling.py: LAMMPS (lmp) not found: tools/install-deps.sh --bench installs it")
     common = ["-var", "kn", p["KN"], "-var", "etapp", p["ETAPP"], "-var", "etapw", p["ETAPW"],
               "-var", "dt", p["DT"], "-var", "L", str(L), "-var", "thermo", "10000", "-log", "none"]
-    mpi = ["mpirun", "--allow-run-as-root", "-np", str(ranks), "--bind-to", "core"] if ranks > 1 else []
+    if mu is not None:
+        common += ["-var", "common", "common_friction.lmp", "-var", "kt",
+                   repr(2.0 / 7.0 * float(p["KN"])), "-var", "mu", repr(mu)]
+    mpi = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), "--bind-to",
+           "core"] if ranks > 1 else []
     tag = f"lmp{ranks}"
-    for f in ("common.lmp", "in.settle.lmp", "in.timed.lmp"):
+    for f in ("common.lmp", "common_friction.lmp", "in.settle.lmp", "in.timed.lmp"):
         shutil.copy(os.path.join(BENCH, f), work)
     run(mpi + [lmp, "-in", "in.settle.lmp", "-var", "data", data, "-var", "nsettle", str(settle),
                "-var", "tag", tag + "_settle"] + common, work, os.path.join(work, tag + "_settle.log"))
@@ -69,7 +81,10 @@ def main():
     ap.add_argument("--vdem", default=os.path.join(ROOT, "build", "apps", "vdem"))
     ap.add_argument("--searches", default="verlet_list,cell_list,all_pairs")
     ap.add_argument("--no-lammps", action="store_true")
+    ap.add_argument("--mu", type=float, help="friction coefficient (default: frictionless)")
     a = ap.parse_args()
+    if a.mu is not None and not a.mu > 0:
+        sys.exit(f"settling.py: --mu must be positive, got {a.mu}")
     L_over_d = {10000: 20, 50000: 45}[a.n]
     L = L_over_d * 1e-3
     settle, steps = SEGMENTS[a.segment]
@@ -79,10 +94,18 @@ def main():
     # The vdem scene: data/scenes/settling_10k.yaml with this N's particle file and walls.
     scene = open(os.path.join(ROOT, "data", "scenes", "settling_10k.yaml")).read()
     scene = scene.replace("settling_10k.xyzr", "scene.xyzr").replace("0.02", repr(L))
+    if a.mu is not None:
+        plain = "end_of_contact: pull}"
+        if plain not in scene:
+            sys.exit("settling.py: data/scenes/settling_10k.yaml has no 'end_of_contact: pull}' "
+                     "to add friction after")
+        scene = scene.replace(plain, "end_of_contact: pull,\n          tangential: {law: linear, "
+                              f"k_t_ratio: {2.0 / 7.0!r}, damping: 0.0, friction: {a.mu!r}}}}}")
     with open(os.path.join(work, "scene.yaml"), "w") as f:
         f.write(scene)
     p = params()
-    print(f"settling benchmark: N = {a.n}, L = {L_over_d} d, segment '{a.segment}' = steps "
+    print(f"settling benchmark: N = {a.n}, L = {L_over_d} d, "
+          f"{'frictionless' if a.mu is None else f'mu = {a.mu}, k_t = 2/7 k_n'}, segment '{a.segment}' = steps "
           f"{settle}-{settle + steps}, dt = {float(p['DT']):.4g} s; work folder {work}")
     out = subprocess.run([a.vdem, "bench", os.path.join(work, "scene.yaml"), "--settle", str(settle),
                           "--steps", str(steps), "--search", a.searches, "--threads", "1,2",
@@ -93,7 +116,8 @@ def main():
     round_off = [l for l in lines if "round_off_check_steps" in l]
     if not a.no_lammps:
         for ranks in (1, 2):
-            rows.append(lammps(work, os.path.join(work, "scene.data"), p, L, settle, steps, ranks))
+            rows.append(lammps(work, os.path.join(work, "scene.data"), p, L, settle, steps, ranks,
+                               a.mu))
     print(f"\n{'code':<7} {'search':<12} {'threads':>7} {'steps':>6} {'s/step':>10} "
           f"{'particle-steps/s':>17}")
     for r in rows:

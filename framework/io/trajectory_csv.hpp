@@ -1,5 +1,6 @@
 #pragma once
-// A plain-text trajectory: one row per particle per output frame (time, id, position, velocity).
+// A plain-text trajectory: one row per particle per output frame (time, id, position, velocity,
+// contacts, and the angular velocity wx, wy, wz in scenes whose particles rotate).
 // Written as NAME.part while the run goes on and renamed to NAME when it ends (close(): at the
 // end of the run, or when it is interrupted), so a file under NAME is always whole; a crash
 // leaves NAME.part, which a resumed run continues from the checkpoint's row.
@@ -31,8 +32,12 @@ public:
   const std::string& path() const { return path_; }
 
 private:
+  // Written with the first frame, when it is known whether the particles rotate (or at close,
+  // without frames); a resumed trajectory has its header already.
+  void write_header(bool rotating);
   std::string path_;
   std::unique_ptr<AtomicFile> file_;
+  bool header_written_ = false;
 };
 
 } // namespace vdem

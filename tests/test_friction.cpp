@@ -456,7 +456,9 @@ TEST(Friction, UnequalSpheresConserveMomentumAndAngularMomentum) {
       Simulation sim = compose(s);
       std::visit(
           [&](auto& e) {
-            const auto [lin0, ang0] = sums(e.particles());
+            // Not a structured binding: clang 14 cannot capture one in the lambda below.
+            const std::pair<Vec3, Vec3> start = sums(e.particles());
+            const Vec3 lin0 = start.first, ang0 = start.second;
             bool touched = false;
             e.run(s.end_time, [&](const auto& eng) {
               touched = touched || eng.particles().contacts[0] > 0;

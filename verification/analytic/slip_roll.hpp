@@ -53,14 +53,15 @@ struct SlipRoll {
 inline double spin_without_friction(double w0, double mu_r, double g, double radius, double t) {
   const double rate = 2.5 * mu_r * g / radius;
   const double stop = std::abs(w0) / rate;
-  return w0 - std::copysign(rate, w0) * std::min(t, stop);
+  // Stopped is exactly 0: w0 - rate * (|w0| / rate) need not round to it (a fused multiply-add).
+  return t >= stop ? 0.0 : w0 - std::copysign(rate, w0) * t;
 }
 // Rolling without slip (friction holds the contact point), the same torque decelerates the
 // centre at 5/7 mu_r g: u(t) = u0 - 5 mu_r g t / 7, w = u / r, until it stops at
 // 7 u0 / (5 mu_r g). Friction holds while the force it needs, 5/7 mu_r m g, is at most mu m g.
 inline double rolling_velocity_with_resistance(double u0, double mu_r, double g, double t) {
   const double rate = 5.0 / 7.0 * mu_r * g;
-  return u0 - std::copysign(rate, u0) * std::min(t, std::abs(u0) / rate);
+  return t >= std::abs(u0) / rate ? 0.0 : u0 - std::copysign(rate, u0) * t;
 }
 
 // A sphere released at rest on an incline of angle theta (gravity g), friction mu, rolling

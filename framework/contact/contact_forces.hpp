@@ -453,36 +453,41 @@ private:
       return kActs; // no geometry needed: the force always acts
     return wall_model_.normal_acts(wall_geometry(p, i, planes_[w], delta)) ? kActs : kClamped;
   }
+  // Sized once and written by index: push_back's out-of-line growth path cost event_rk4 a call per
+  // contact at every changed() test.
   [[gnu::always_inline]] void touching(const Particles& p, std::vector<std::uint8_t>& walls,
                                        std::vector<std::uint8_t>& pairs) const {
-    walls.clear();
-    pairs.clear();
     if (search_) {
-      for (const WallCandidate& c : wall_candidates_)
-        walls.push_back(wall_state(p, c.particle, c.wall));
+      walls.resize(wall_candidates_.size());
+      for (std::size_t k = 0; k < wall_candidates_.size(); ++k)
+        walls[k] = wall_state(p, wall_candidates_[k].particle, wall_candidates_[k].wall);
       const HalfList& list = search_->pairs();
+      pairs.resize(list.neighbors.size());
       for (std::size_t i = 0; i + 1 < list.offsets.size(); ++i)
         for (std::uint32_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
           const std::uint32_t j = list.neighbors[k];
           const Vec3 d = p.position[i] - p.position[j];
           const double reach = p.radius[i] + p.radius[j];
           if (!(d.squaredNorm() < reach * reach)) {
-            pairs.push_back(kApart);
+            pairs[k] = kApart;
             continue;
           }
           if (!pair_model_.normal.clamps()) {
-            pairs.push_back(kActs);
+            pairs[k] = kActs;
             continue;
           }
           const double dist = d.norm();
-          pairs.push_back(pair_model_.normal_acts(pair_geometry(p, i, j, d, dist, reach - dist))
-                              ? kActs
-                              : kClamped);
+          pairs[k] = pair_model_.normal_acts(pair_geometry(p, i, j, d, dist, reach - dist))
+                         ? kActs
+                         : kClamped;
         }
     } else {
+      pairs.clear();
+      const std::size_t nw = planes_.size();
+      walls.resize(p.size() * nw);
       for (std::size_t i = 0; i < p.size(); ++i)
-        for (std::size_t w = 0; w < planes_.size(); ++w)
-          walls.push_back(wall_state(p, i, w));
+        for (std::size_t w = 0; w < nw; ++w)
+          walls[i * nw + w] = wall_state(p, i, w);
     }
   }
 

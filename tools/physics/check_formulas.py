@@ -599,5 +599,38 @@ check("e = 0.5: impulse of max(F_n, 0) / P_n", imp["pos"] / imp["F"], 1.0335, ab
 for mu_s, want in ((0.2, 14.56), (0.4, 7.28), (0.6, 4.85), (0.8, 3.64), (1.0, 2.91)):
     check(f"DEM04: t_s at mu = {mu_s}, ms", 2 * 0.1 / (7 * mu_s * 9.81) * 1e3, want, abs_=5e-3)
 
+print("Section 11: Thornton's oblique impact")
+m11 = 2650 * 4 / 3 * PI * 0.025**3
+es11 = 70e9 / (1 - 0.3**2)
+tc11 = 2.868 * (m11**2 / (0.025 * es11**2 * 5.0)) ** 0.2  # section 5's elastic contact time
+check("THORNTON: sphere mass, kg", m11, 0.17344, rel=1e-4)
+check("THORNTON: Hertz contact time at 5 m/s, s", tc11, 9.538e-5, rel=1e-3)
+check("THORNTON: linear k_n = pi^2 m / t_c^2, N/m", PI**2 * m11 / tc11**2, 1.882e8, rel=1e-3)
+check("THORNTON: k_t, N/m", PI**2 * m11 / tc11**2 * kt_kn, 1.550e8, rel=1e-3)
+check("THORNTON: k_t / k_n = 4 G* / E*", kt_kn, 4 / es_over_gs, rel=1e-14)
+check("THORNTON: linear law sticks at first touch up to, deg",
+      math.degrees(math.atan(0.1 / kt_kn)), 6.92, abs_=5e-3)
+for e, want in ((1.0, 34.99), (0.5, 27.70)):
+    check(f"THORNTON: sliding throughout above, e = {e}, deg",
+          math.degrees(math.atan(3.5 * 0.1 * (1 + e))), want, abs_=5e-3)
+
+print("Section 12: rolling resistance on a plane")
+r12, g12 = 2.5e-3, 9.81
+m12 = 2500 * 4 / 3 * PI * r12**3
+check("ROLLING: spin decay 5/2 mu_r g / r at mu_r = 0.05, rad/s^2", 2.5 * 0.05 * g12 / r12, 490.5,
+      rel=1e-12)
+check("ROLLING: 5/7 mu_r g at mu_r = 0.05, m/s^2", 5 / 7 * 0.05 * g12, 0.35036, abs_=5e-6)
+th12 = math.radians(10.0)
+check("ROLLING: 5/7 g (sin - mu_r cos) at 10 deg, mu_r = 0.1, m/s^2",
+      5 / 7 * g12 * (math.sin(th12) - 0.1 * math.cos(th12)), 0.52671, abs_=5e-6)
+check("ROLLING: mu_r = 1.5 tan(10 deg)", 1.5 * math.tan(th12), 0.2645, abs_=5e-5)
+check("ROLLING: model A's kick M dt / I at rest, rad/s",
+      0.2645 * r12 * m12 * g12 * math.cos(th12) * 1e-6 / (0.4 * m12 * r12**2), 2.555e-3, rel=1e-3)
+check("ROLLING: normal period 2 pi sqrt(m / k_n) / dt", 2 * PI * math.sqrt(m12 / 1e5) / 1e-6, 254,
+      abs_=0.5)
+check("ROLLING: least-squares slope bound, E sum|t - tm| / sum (t - tm)^2 x T / E",
+      (lambda ts: sum(abs(t - 0.5) for t in ts) / sum((t - 0.5) ** 2 for t in ts))(
+          [(i + 0.5) / 100000 for i in range(100000)]), 3.0, rel=1e-6)
+
 print("FAILED: " + ", ".join(failures) if failures else "all checks agree")
 raise SystemExit(1 if failures else 0)

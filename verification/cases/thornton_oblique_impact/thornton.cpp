@@ -298,6 +298,10 @@ private:
     const auto row = [&](Row id, double sim, double ref) {
       result.table.rows.push_back({double(id), sim, ref, sim - ref});
     };
+    result.checks.push_back(is_true("the loop: the reference has a history", h.size() >= 2,
+                                    "integrate_oblique_impact samples every step"));
+    if (h.size() < 2)
+      return;
     // The scales: the largest change of the reference's F_t and displacement over one step dt.
     double max_rate = 0.0, max_slip = 0.0;
     for (std::size_t i = 1; i < h.size(); ++i) {

@@ -45,3 +45,18 @@ sweep:
   label: "{material}.vt_{v_t}"
   material: [steel, polyethylene]
   v_t: [0.1, 0.5, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 14, 17, 21]
+study:
+  point: steel.vt_2
+  max_fraction: 0.02
+  min_fraction: 5.0e-4
+  count: 10
+  fit_below: 0.01
+  expected_order: {velocity_verlet: 2.0, symplectic_euler: 2.0, adams_bashforth_mfix: 1.0}
+  order_tolerance: 0.3
+  why: >-
+    Micro-slip (steel, 2 m/s: psi1 = 1.33, above the initial-stick limit 0.81, so the contact
+    slides first, then sticks and slides again: three switches in the reference). e = 1, no dashpot: velocity Verlet is second order (measured 1.98); symplectic
+    Euler gives the same positions and, once the contact is over, the same velocities when the
+    forces depend on positions and the history only (DEM05's study), so 1.98 as well; MFIX's
+    Adams-Bashforth first order (0.99). Errors: the worst over four phases of first touch in the
+    step of v_n', v_t' and r w' against the fine integration, in units of v_n.

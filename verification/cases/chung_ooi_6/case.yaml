@@ -46,3 +46,17 @@ sweep:
   label: "{material}.w0_{w0}"
   material: [al_alloy, nylon]
   w0: [0.175, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 5, 7, 10, 15, 21]
+study:
+  point: al_alloy.w0_1
+  max_fraction: 0.02
+  min_fraction: 5.0e-4
+  count: 10
+  fit_below: 0.01
+  expected_order: {velocity_verlet: 1.0, symplectic_euler: 1.0, adams_bashforth_mfix: 1.0}
+  order_tolerance: 0.3
+  why: >-
+    Micro-slip with a spin (Al alloy, 1 rad/s, psi1 = -1.67: five stick-slip switches in the
+    reference) and e = 0.5: Mindlin's and Hertz's
+    dashpots see a velocity half a step old in velocity Verlet (doc/physics.md section 3), so
+    all three schemes are first order here (measured 1.03, 1.03, 0.97); an elastic contact is second
+    order (CHUNG_OOI_5's study). Errors as CHUNG_OOI_5's.

@@ -347,6 +347,83 @@ TEST(ObliqueImpactRk4, AHeavyLargePartnerSphereIsTheWall) {
   }
 }
 
+namespace {
+// Hertz-Mindlin as vdem's scenes set it: Mindlin's dashpot 2 sqrt(5/6) |beta| sqrt(k_t m*) with
+// k_t = 8 G* sqrt(R* delta), i.e. this coefficient times delta^(1/4) (contact/tangential.hpp).
+ObliqueContact damped_mindlin(double e_n, const Sphere& s, double mu) {
+  ObliqueContact c = hertz_contact(e_n);
+  c.mu = mu;
+  const double l = std::log(e_n);
+  const double beta = 2.0 * std::sqrt(5.0 / 6.0) * std::abs(l) / std::sqrt(l * l + kPi * kPi);
+  c.tangential_damping = beta * std::sqrt(8.0 * c.g_star * std::sqrt(s.radius) * s.mass);
+  return c;
+}
+// psi2 and Omega of an impact on the wall (doc/physics.md section 11), with the realised e.
+std::pair<double, double> normalised(const ObliqueOutcome& r, const Incidence& in, double mu,
+                                     double radius) {
+  const double scale = mu * (1.0 + r.v_n / in.v_n) * in.v_n;
+  return {2.0 * r.slip / scale, 2.0 * radius * r.w1 / scale};
+}
+} // namespace
+
+TEST(ObliqueImpactRk4, NormalisedReboundDependsNeitherOnSizeNorOnSpeedAtFixedRhoVSquared) {
+  // delta_max / R = (15 pi rho v^2 / (12 E*))^(2/5) (with m = 4/3 pi rho R^3) does not depend on R,
+  // and in units of delta_max and delta_max / v_n the Hertz-Mindlin equations hold only psi1, nu,
+  // e and the levers' delta / R: a sphere 10 times larger, or 4 times denser and half as fast, at
+  // the same psi1 has the same psi2 and Omega (doc/physics.md section 11). The dashpots scale with
+  // sqrt(m*), as vdem sets them. Measured: 9e-14 at most, round-off: the scaled runs take the
+  // same steps in scaled time, so even the integration's own error cancels.
+  const double mu = 0.4, e = 0.5;
+  for (double w0 : {2.0, 20.0, 84.0}) { // r w0 / v_n = 0.25, 2.5, 10.5: stick, micro-slip, slide
+    const Sphere base{kMass, kR};
+    const Incidence in0{0.2, 0.0, w0, 0.0};
+    const ObliqueOutcome r0 =
+        integrate_oblique_impact(damped_mindlin(e, base, mu), base, wall(), in0, 2 * kSteps);
+    const auto [psi0, omega0] = normalised(r0, in0, mu, kR);
+    // 10 times larger: the same v_n and the same psi1 (w0 10 times smaller).
+    const Sphere large{kMass * 1e3, kR * 10.0};
+    const Incidence in1{in0.v_n, 0.0, w0 / 10.0, 0.0};
+    const ObliqueOutcome r1 =
+        integrate_oblique_impact(damped_mindlin(e, large, mu), large, wall(), in1, 2 * kSteps);
+    const auto [psi1, omega1] = normalised(r1, in1, mu, 10.0 * kR);
+    // 4 times denser, half as fast (rho v^2 the same), the same psi1 (w0 halved).
+    const Sphere dense{kMass * 4.0, kR};
+    const Incidence in2{in0.v_n / 2.0, 0.0, w0 / 2.0, 0.0};
+    const ObliqueOutcome r2 =
+        integrate_oblique_impact(damped_mindlin(e, dense, mu), dense, wall(), in2, 2 * kSteps);
+    const auto [psi2, omega2] = normalised(r2, in2, mu, kR);
+    EXPECT_NEAR(psi1, psi0, 1e-11) << w0;
+    EXPECT_NEAR(omega1, omega0, 1e-11) << w0;
+    EXPECT_NEAR(psi2, psi0, 1e-11) << w0;
+    EXPECT_NEAR(omega2, omega0, 1e-11) << w0;
+    // And it does change with what it depends on: another e moves psi2 by far more.
+    const ObliqueOutcome r3 =
+        integrate_oblique_impact(damped_mindlin(0.9, base, mu), base, wall(), in0, 2 * kSteps);
+    EXPECT_GT(std::abs(normalised(r3, in0, mu, kR).first - psi0), 1e-3) << w0;
+  }
+}
+
+TEST(ObliqueImpactRk4, MindlinsDashpotInterruptsTheSlideEarlyInTheLoading) {
+  // Far above rigid theory's sliding threshold (psi1 = -35: CHUNG_OOI_6's 21 rad/s), Mindlin's
+  // dashpot, which grows as delta^(1/4) while the Coulomb bound grows as delta^(3/2), makes the
+  // trial force fall back below the bound early in the loading: the contact sticks for a while
+  // and the tangential impulse falls short of mu P_n (doc/physics.md section 11; measured here
+  // 0.66 % short, 5 stick <-> slip switches). Without the tangential dashpot the same contact
+  // slides throughout (one switch, to stick as the bound vanishes at separation) and
+  // |P_t| = mu P_n (measured 1.7e-13 relative).
+  const double mu = 0.4;
+  const Sphere s{kMass, kR};
+  const Incidence in{0.2, 0.0, 21.0 * 0.1 / kR, 0.0}; // r w0 = 2.1 m/s as CHUNG_OOI_6's
+  ObliqueContact c = damped_mindlin(0.5, s, mu);
+  const ObliqueOutcome damped = integrate_oblique_impact(c, s, wall(), in, 2 * kSteps);
+  EXPECT_GT(damped.mode_changes, 1);
+  EXPECT_LT(std::abs(damped.tangential_impulse), (1.0 - 2e-3) * mu * damped.normal_impulse);
+  c.tangential_damping = 0.0;
+  const ObliqueOutcome bare = integrate_oblique_impact(c, s, wall(), in, 2 * kSteps);
+  EXPECT_NEAR(std::abs(bare.tangential_impulse), mu * bare.normal_impulse,
+              1e-9 * mu * bare.normal_impulse);
+}
+
 TEST(ObliqueImpactRk4, UnequalSpheresSlidingThroughoutAreTheRigidClosedForm) {
   // Sphere 1 of 10 mm and 20 g onto sphere 2 of 30 mm and 0.2 kg, with spins: each sphere's
   // spin change, and the relative tangential velocity, as the rigid pair (kappa = 7/2).

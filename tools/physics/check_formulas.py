@@ -599,5 +599,50 @@ check("e = 0.5: impulse of max(F_n, 0) / P_n", imp["pos"] / imp["F"], 1.0335, ab
 for mu_s, want in ((0.2, 14.56), (0.4, 7.28), (0.6, 4.85), (0.8, 3.64), (1.0, 2.91)):
     check(f"DEM04: t_s at mu = {mu_s}, ms", 2 * 0.1 / (7 * mu_s * 9.81) * 1e3, want, abs_=5e-3)
 
+# Section 11: Chung and Ooi's tests 4 to 8.
+check("test 4: sliding throughout above, deg", math.degrees(math.atan(3.5 * 0.092 * 1.98)), 32.52,
+      abs_=5e-3)
+check("test 5: sliding throughout above, m/s", 3.5 * 0.3 * 2 * 5.0, 10.5, rel=1e-12)
+check("tests 6, 8: sliding throughout above, rad/s", 3.5 * 0.4 * 1.5 * 0.2 / 0.1, 4.2, rel=1e-12)
+for label, nu_s, e_s, want in (("steel", 0.30, 1.0, 0.81), ("polyethylene", 0.40, 1.0, 0.89),
+                               ("alumina", 0.23, 0.98, 0.77), ("Al alloy", 0.33, 0.98, 0.84),
+                               ("Al alloy", 0.33, 0.5, 1.11), ("nylon", 0.40, 0.5, 1.19)):
+    check(f"initial stick |psi1| limit, {label}, e = {e_s}",
+          2 * (2 - nu_s) / (3 * (1 - nu_s) * (1 + e_s)), want, abs_=5e-3)
+# E*/G* = 2 (2 - nu) / (1 - nu) for a sphere on a rigid plane and for two bodies of one material
+for nu_s in (0.23, 0.33, 0.4):
+    E_s = 1e9
+    G_s = E_s / (2 * (1 + nu_s))
+    plane = (E_s / (1 - nu_s ** 2)) / (G_s / (2 - nu_s))
+    pair = (E_s / (2 * (1 - nu_s ** 2))) / (G_s / (2 * (2 - nu_s)))
+    check(f"E*/G*, plane, nu = {nu_s}", plane, 2 * (2 - nu_s) / (1 - nu_s), rel=1e-12)
+    check(f"E*/G*, pair, nu = {nu_s}", pair, 2 * (2 - nu_s) / (1 - nu_s), rel=1e-12)
+for label, E_s, nu_s, rho_s, v_s, want in (("alumina", 3.8e11, 0.23, 4000, 3.9, 0.0032),
+                                           ("polyethylene", 1e9, 0.40, 1400, 5.0, 0.027)):
+    m_s = rho_s * 4 / 3 * PI * 0.01 ** 3
+    d_s = hertz_impact(E_s / (1 - nu_s ** 2), 0.01, m_s, v_s)[0] / 0.01
+    check(f"delta_max / R on the plane, {label}", d_s, want, rel=0.02)
+    check(f"delta_max / R = (5 pi rho v^2 / (4 E*))^(2/5), {label}", d_s,
+          (5 * PI * rho_s * v_s ** 2 / (4 * E_s / (1 - nu_s ** 2))) ** 0.4, rel=1e-12)
+for label, E_s, nu_s, rho_s, d_pair, d_plane, turn in (("Al alloy", 7e10, 0.33, 2700, 6.7e-4,
+                                                        4.9e-4, 1.0e-4),
+                                                       ("nylon", 2.5e9, 0.40, 1000, 1.7e-3, 1.2e-3,
+                                                        2.5e-4)):
+    r1, r2 = 0.1, 0.5
+    m1 = rho_s * 4 / 3 * PI * r1 ** 3
+    m2 = 1000 * rho_s * 4 / 3 * PI * r2 ** 3
+    ms = m1 * m2 / (m1 + m2)
+    Ep = E_s / (2 * (1 - nu_s ** 2))
+    pair_d, _, pair_t = hertz_impact(Ep, r1 * r2 / (r1 + r2), ms, 0.2)
+    plane_d = hertz_impact(E_s / (1 - nu_s ** 2), r1, m1, 0.2)[0]
+    check(f"test 8, {label}: m1 / (m1 + m2)", m1 / (m1 + m2), 8.0e-6, rel=1e-3)
+    check(f"test 8, {label}: delta_max / r1 on the sphere", pair_d / r1, d_pair, rel=0.05)
+    check(f"test 8, {label}: delta_max / r1 on the plane", plane_d / r1, d_plane, rel=0.05)
+    # the turn of the line of centres, v_t' t_c / (2 (r1 + r2)), v_t' = mu (1 + e) v_n
+    check(f"test 8, {label}: line of centres' turn, rad", 0.4 * 1.5 * 0.2 * pair_t / (2 * (r1 + r2)),
+          turn, rel=0.05)
+check("test 6: centre's rebound angle sliding throughout, deg",
+      math.degrees(math.atan(0.4 * 1.5 / 0.5)), 50.19, abs_=5e-3)
+
 print("FAILED: " + ", ".join(failures) if failures else "all checks agree")
 raise SystemExit(1 if failures else 0)

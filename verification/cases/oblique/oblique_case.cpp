@@ -445,8 +445,11 @@ private:
     result.checks.push_back(within("energy after / before - 1 vs the integration", energy,
                                    energy_ref, u.tol_energy, "row 7"));
 
-    // Sliding throughout: the bound's impulse is the normal impulse (the dashpot's integrates to
-    // zero, doc/physics.md section 9), so v_t' = v_t - s mu (v_n + v_n') and psi2 = psi1 - 7 s.
+    // Where rigid theory slides throughout: the bound's impulse is the normal impulse (the
+    // dashpot's integrates to zero, doc/physics.md section 9), so a contact that slid throughout
+    // would give v_t' = v_t - s mu (v_n + v_n') and psi2 = psi1 - 7 s. With e < 1 Mindlin's
+    // dashpot makes it stick for a while early in the loading (section 11): the shortfall, which
+    // the reference shows too, is what tol_rigid allows (README).
     const double m_eff = analytic::effective_mass(im.a, im.b);
     const double p_t = m_eff * (o.v_t - im.in.v_t), p_n = m_eff * (vn + o.v_n);
     const auto rigid = analytic::rigid_oblique_impact(im.a, im.b, im.in, u.mu, e_ref);
@@ -464,7 +467,8 @@ private:
           within("rigid theory slides throughout: the reference's v_t' / v_n vs its v_t'",
                  ref.v_t / vn, vt_rigid_ref / vn, u.tol_rigid,
                  "row 10: what the compliant contact's stick phases take (README)"));
-      // Sliding, F_t keeps its sign, so the mean lever lies between r1 - delta_max / 2 and r1.
+      // There F_t keeps its sign (the stick phases do not reverse it), so the mean lever
+      // r1 - delta/2 lies between r1 - delta_max / 2 and r1.
       {
         const double turn = r * std::abs(o.w1 - im.in.w1) / (2.5 * std::abs(p_t) / im.a.mass);
         row(kLever, turn, 1.0);

@@ -355,12 +355,12 @@ int run_scene(const std::string& file, const std::optional<std::string>& output_
   const int code = std::visit(
       [&](auto& engine) {
         if (!resumed)
-          outputs.observe(0, engine.time(), engine.particles());
+          outputs.observe(0, engine.time(), engine.particles(), &engine.forces());
         auto progress = make_progress(engine);
         long last_checkpoint = -1;
         try {
           engine.run(scene.end_time, [&](const auto& e) {
-            outputs.observe(e.steps(), e.time(), e.particles());
+            outputs.observe(e.steps(), e.time(), e.particles(), &e.forces());
             if (checkpoint && checkpoint_schedule->due(e.steps(), e.time())) {
               write_checkpoint_of(e);
               last_checkpoint = e.steps();
@@ -378,7 +378,7 @@ int run_scene(const std::string& file, const std::optional<std::string>& output_
         if (checkpoint && last_checkpoint != engine.steps())
           write_checkpoint_of(engine);
         if (g_signal != 0)
-          outputs.write_last(engine.steps(), engine.time(), engine.particles());
+          outputs.write_last(engine.steps(), engine.time(), engine.particles(), &engine.forces());
         outputs.finish();
         print_summary(engine, seconds());
         return g_signal != 0 ? stopped(engine) : 0;

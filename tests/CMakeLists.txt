@@ -8,6 +8,7 @@ add_executable(vdem_unit_tests
   test_checkpoint.cpp
   test_checks.cpp
   test_contact_history.cpp
+  test_contact_network.cpp
   test_contact_laws.cpp
   test_material_pairs.cpp
   test_friction.cpp
@@ -67,6 +68,8 @@ set(bad_scenes
   duplicate_nested_key ":13: particles\\[0\\]\\.radius: given twice on line 13 \\(columns [0-9]+ and [0-9]+\\)"
   every_time_below_resolution "outputs\\.trajectory_csv\\.every_time: 1e-320 s is below the resolution"
   csv_is_pvd "outputs\\.trajectory_csv\\.file: 'out/csv_is_pvd/particles\\.pvd' is a file of the VTK series"
+  csv_is_contacts_pvd "outputs\\.trajectory_csv\\.file: 'out/csv_is_contacts/contacts\\.pvd' is a file of the VTK series"
+  vtk_contacts_not_a_flag "outputs\\.vtk\\.contacts: must be true or false"
   empty_csv_name ":18: outputs\\.trajectory_csv\\.file: must not be empty"
   tiny_density "materials\\[0\\]\\.density: 1e-320 kg/m\\^3 is below the smallest normal double"
   tiny_radius "particles\\[0\\]\\.radius: 1e-200 m with materials\\[0\\]\\.density 2600 kg/m\\^3 gives a mass of 0 kg, which underflows"
@@ -262,6 +265,17 @@ add_test(NAME paraview.pvbatch_round_trip
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paraview/pvbatch_round_trip.sh $<TARGET_FILE:vdem>
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/paraview)
 set_tests_properties(paraview.pvbatch_round_trip PROPERTIES LABELS paraview SKIP_RETURN_CODE 77
+                     TIMEOUT 300)
+
+# The contact network opened in ParaView (label paraview), at rest: each particle's force is its
+# contacts' sum to 1e-6 of the largest force. Velocity Verlet applied the dashpots at the
+# half-kicked velocity, the report uses the frame's (doc/physics.md section 11); at rest the two
+# differ by the bed's residual accelerations: measured 1.6e-8 at t = 3 s, where a contact
+# missing or counted twice would be 1e-2 or more.
+add_test(NAME paraview.contact_network
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paraview/contacts_round_trip.sh $<TARGET_FILE:vdem>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/paraview_contacts 3.0 1e-6)
+set_tests_properties(paraview.contact_network PROPERTIES LABELS paraview SKIP_RETURN_CODE 77
                      TIMEOUT 300)
 
 # The stability map: every integrator's runs over (omega0 dt, e_n) against its limit curve

@@ -10,6 +10,7 @@
 #include "base/particles.hpp"
 #include "contact/contact_history.hpp"
 #include "contact/contact_law.hpp"
+#include "contact/contact_network.hpp"
 #include "neighbor/neighbor_search.hpp"
 #include "walls/plane.hpp"
 
@@ -20,6 +21,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #ifdef _OPENMP
@@ -54,6 +56,12 @@ public:
   virtual void freeze(const Particles& p) = 0;
   void unfreeze() { frozen_ = false; }
   virtual bool changed(const Particles& p) const = 0;
+
+  // Every contact touching at the state p (the one last evaluated) into `out` (cleared first):
+  // each evaluated on a copy of its history with no step taken (dt = 0), at p's positions and
+  // velocities. Changes nothing, so a run that reports its network steps as one that does not.
+  // Called only when an output asks for it: the contact loops know nothing of it.
+  virtual void contact_network(const Particles& p, ContactNetwork& out) const = 0;
 
   // Energy held by the normal springs of every touching contact at this state, J.
   virtual double normal_contact_energy(const Particles& p) const = 0;
@@ -227,6 +235,40 @@ public:
     }
     return e;
   }
+  void contact_network(const Particles& p, ContactNetwork& out) const override {
+    out.clear();
+    // Wall contacts: the candidates with a search, else every particle slot x wall; the entry k
+    // is the history's either way.
+    const auto wall = [&](std::size_t i, std::size_t w, std::size_t k) {
+      const double delta = overlap(planes_[w], p.position[i], p.radius[i]);
+      if (!(delta > 0.0))
+        return;
+      out.walls.push_back(report(wall_model_, wall_geometry(p, i, planes_[w], delta),
+                                 stored_state(wall_history_, k), p.position[i], i, w));
+    };
+    if (search_) {
+      for (std::size_t k = 0; k < wall_candidates_.size(); ++k)
+        wall(wall_candidates_[k].particle, wall_candidates_[k].wall, k);
+      const HalfList& list = search_->pairs();
+      for (std::size_t i = 0; i + 1 < list.offsets.size(); ++i)
+        for (std::uint32_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+          const std::uint32_t j = list.neighbors[k];
+          const Vec3 d = p.position[i] - p.position[j];
+          const double reach = p.radius[i] + p.radius[j];
+          const double dist2 = d.squaredNorm();
+          if (dist2 >= reach * reach) // the loop's own test of a touching pair
+            continue;
+          const double dist = std::sqrt(dist2);
+          out.pairs.push_back(report(pair_model_, pair_geometry(p, i, j, d, dist, reach - dist),
+                                     stored_state(pair_history_, k), p.position[i], i, j));
+        }
+    } else {
+      for (std::size_t i = 0; i < p.size(); ++i)
+        for (std::size_t w = 0; w < planes_.size(); ++w)
+          wall(i, w, i * planes_.size() + w);
+    }
+  }
+
   bool exerts_torque() const override { return Model::exerts_torque; }
   bool has_history() const override { return Model::has_state; }
 
@@ -277,6 +319,32 @@ private:
   static PairProperties particle_pair(const Particles& p, std::size_t i, std::size_t j) {
     const double mi = p.mass[i], mj = p.mass[j], ri = p.radius[i], rj = p.radius[j];
     return {mi * mj / (mi + mj), ri * rj / (ri + rj), p.material[i], p.material[j]};
+  }
+
+  // A copy of the history of entry k as stored (a contact not yet begun: a new one's).
+  static State stored_state(const ContactHistory<State>& h, std::size_t k) {
+    if constexpr (Model::has_state)
+      if (k < h.size() && h.touching(k))
+        return h.state(k);
+    (void)h, (void)k;
+    return State{};
+  }
+  // One contact of the network: the model evaluated on the copy `state` with no step taken.
+  ContactRecord report(const Model& model, const ContactGeometry& g, State state, const Vec3& xi,
+                       std::size_t i, std::size_t j) const {
+    const ContactResult c = model.template evaluate<false>(g, state, 0.0);
+    ContactRecord r;
+    r.i = static_cast<std::uint32_t>(i);
+    r.j = static_cast<std::uint32_t>(j);
+    r.point = xi - g.lever_i * g.normal;
+    r.normal = g.normal;
+    r.normal_force = c.normal_force;
+    // Exactly zero without a tangential law (a difference could keep fn n's rounding).
+    if constexpr (!std::is_same_v<decltype(Model::tangential), NoTangential>)
+      r.tangential_force = c.force - c.normal_force * g.normal;
+    r.overlap = g.overlap;
+    r.sliding = c.sliding;
+    return r;
   }
 
   // The overlap a frozen contact acts with: continued below zero where the law allows it.

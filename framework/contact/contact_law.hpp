@@ -46,6 +46,10 @@ struct ContactResult {
   Vec3 torque_j = Vec3::Zero(); // N m about j's centre (unused for a wall)
   double stored_energy = 0.0;   // J, held by the contact's springs
   double dissipation = 0.0;     // W, power taken out by dashpots and sliding (>= 0 when physical)
+  // For reports (ForceField::contact_network); the contact loops never read them, so once the
+  // law is inlined nothing computes them there.
+  double normal_force = 0.0; // N, the normal law's signed force on i along the normal
+  bool sliding = false;      // the tangential law is at its Coulomb limit (tangential.hpp)
 };
 
 // A linear(ised) contact as the step check sees it: x'' = -omega0^2 x - 2 zeta omega0 x'.
@@ -164,6 +168,7 @@ struct ContactModel {
     const double fn = kContinued ? normal.unclamped_force(g.overlap, rate, g.pair)
                                  : normal.normal_force(g.overlap, rate, g.pair);
     out.force = fn * g.normal;
+    out.normal_force = fn;
     if constexpr (kEnergies) {
       out.stored_energy = normal.stored_energy(g.overlap, g.pair);
       out.dissipation = normal.dissipation(g.overlap, rate, g.pair);

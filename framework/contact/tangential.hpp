@@ -46,6 +46,13 @@ bool coulomb_spring_dashpot(const ContactGeometry& g, double k_t, double eta_t, 
   }
   h.xi = xi;
   out.force += ft;
+  // Reported (ContactResult::sliding): at the limit to a relative kAtLimit. A report evaluates
+  // the stored history with no step (dt = 0), where a contact that slid at the last step gives
+  // back its capped force through xi's reset, -k_t xi - eta_t v_t, to a few ulps of the larger
+  // of |F_t| and eta_t |v_t|, either side of the limit; kAtLimit leaves a margin of 1e6 over it.
+  constexpr double kAtLimit = 1e-9;
+  // A contact without friction (mu F_b = 0: mu = 0, or no normal force) is not reported sliding.
+  out.sliding = cap > 0.0 && (slides || f2 >= cap * cap * (1.0 - 2.0 * kAtLimit));
   // The force acts at the contact point, -lever_i n from i's centre and +lever_j n from j's
   // (where j feels -F_t): both torques are -lever (n x F_t).
   const Vec3 nxf = n.cross(ft);
@@ -125,7 +132,6 @@ inline double effective_shear_modulus(double e1, double nu1, double e2, double n
   };
   return 1.0 / (term(e1, nu1) + term(e2, nu2));
 }
-
 
 // Rolling resistance (Ai, Chen, Rotter and Ooi 2011): a torque against the relative rolling
 // of the two bodies, w_r = w_i - w_j without its twisting part along n, as a couple (i gets M,

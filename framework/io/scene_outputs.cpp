@@ -1,10 +1,12 @@
 #include "io/scene_outputs.hpp"
 
 #include "base/errors.hpp"
+#include "contact/contact_forces.hpp"
 
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <stdexcept>
 
 namespace vdem {
 
@@ -21,9 +23,13 @@ bool written_by_vtk_series(const fs::path& file, const fs::path& folder) {
   std::string name = f.filename().string();
   if (name.ends_with(".part"))
     name.resize(name.size() - 5);
-  const std::string base = VtkSeriesWriter::kDefaultBasename;
-  return name == base + ".pvd" || name == VtkSeriesWriter::kWallsFile ||
-         (name.starts_with(base + "_") && name.ends_with(".vtp"));
+  if (name == VtkSeriesWriter::kWallsFile)
+    return true;
+  for (const std::string base :
+       {VtkSeriesWriter::kDefaultBasename, VtkSeriesWriter::kContactsBasename})
+    if (name == base + ".pvd" || (name.starts_with(base + "_") && name.ends_with(".vtp")))
+      return true;
+  return false;
 }
 
 // Where the scene's outputs go, output_dir replacing their folders (file names kept).
@@ -58,9 +64,14 @@ SceneOutputs::SceneOutputs(const Scene& scene, double dt,
   }
   if (v) {
     vtk_ = std::make_unique<VtkSeriesWriter>(vtk_folder, v->encoding);
+    if (v->contacts)
+      contacts_ = std::make_unique<VtkSeriesWriter>(vtk_folder, v->encoding,
+                                                    VtkSeriesWriter::kContactsBasename);
     vtk_schedule_.emplace(v->cadence, dt);
     if (resume) {
       vtk_->resume(resume->vtk_frame_times);
+      if (contacts_) // the same frames (a checkpoint of a run without them lists missing files)
+        contacts_->resume(resume->vtk_frame_times);
       vtk_schedule_->set_next_time(resume->vtk_next_time);
     }
   }
@@ -89,14 +100,25 @@ OutputsState SceneOutputs::state() {
   return s;
 }
 
-void SceneOutputs::observe(long step, double time, const Particles& p) {
+void SceneOutputs::write_vtk(double time, const Particles& p, const ForceField* forces) {
+  if (contacts_) {
+    if (!forces)
+      throw std::logic_error("SceneOutputs: the contact network needs the force field");
+    forces->contact_network(p, network_);
+  }
+  vtk_->write_frame(time, p);
+  if (contacts_)
+    contacts_->write_contacts(time, p, network_);
+}
+
+void SceneOutputs::observe(long step, double time, const Particles& p, const ForceField* forces) {
   if (vtk_) {
     if (!walls_written_) {
       vtk_->write_walls(walls_, p);
       walls_written_ = true;
     }
     if (vtk_schedule_->due(step, time)) {
-      vtk_->write_frame(time, p);
+      write_vtk(time, p, forces);
       vtk_step_ = step;
     }
   }
@@ -106,9 +128,10 @@ void SceneOutputs::observe(long step, double time, const Particles& p) {
   }
 }
 
-void SceneOutputs::write_last(long step, double time, const Particles& p) {
+void SceneOutputs::write_last(long step, double time, const Particles& p,
+                              const ForceField* forces) {
   if (vtk_ && vtk_step_ != step) {
-    vtk_->write_frame(time, p);
+    write_vtk(time, p, forces);
     vtk_step_ = step;
   }
   if (csv_ && csv_step_ != step) {
@@ -140,6 +163,8 @@ std::string SceneOutputs::describe() const {
   if (vtk_)
     s += fmt::format("VTK series: {} (walls: {}/walls.vtp)\n", vtk_->collection_path(),
                      vtk_->folder());
+  if (contacts_)
+    s += fmt::format("contact network: {}\n", contacts_->collection_path());
   if (csv_)
     s += fmt::format("trajectory: {}\n", csv_path_);
   return s;

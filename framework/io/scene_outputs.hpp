@@ -14,6 +14,8 @@
 
 namespace vdem {
 
+class ForceField; // contact/contact_forces.hpp
+
 // Decides at which steps a cadence writes: every N steps, or at the first step at or past each
 // multiple k * every_time of a time interval (k = 0, 1, ...), "at" to the rounding tolerance of
 // base/time_reached.hpp (the rule Engine::run applies to end_time, so a run whose end_time is a
@@ -71,11 +73,13 @@ public:
   // The state to checkpoint; the trajectory's rows so far are flushed to its file first.
   OutputsState state();
 
-  // Writes what is due at this state (the initial state is step 0, always written).
-  void observe(long step, double time, const Particles& p);
+  // Writes what is due at this state (the initial state is step 0, always written). `forces`,
+  // the run's force field at this state, is asked for the contact network when the scene writes
+  // one (outputs.vtk.contacts; std::logic_error without it); nothing else reads it.
+  void observe(long step, double time, const Particles& p, const ForceField* forces = nullptr);
 
   // An interrupted run's last state: written by each output that has not written this step.
-  void write_last(long step, double time, const Particles& p);
+  void write_last(long step, double time, const Particles& p, const ForceField* forces = nullptr);
 
   // Refuses (InputError naming the scene and `key`) a path that is one of the files the scene's
   // outputs write (given output_dir), before any is written.
@@ -87,10 +91,15 @@ public:
   void finish();
 
   const VtkSeriesWriter* vtk() const { return vtk_.get(); }
+  const VtkSeriesWriter* contacts() const { return contacts_.get(); }
   std::string describe() const;
 
 private:
+  void write_vtk(double time, const Particles& p, const ForceField* forces);
+
   std::unique_ptr<VtkSeriesWriter> vtk_;
+  std::unique_ptr<VtkSeriesWriter> contacts_; // outputs.vtk.contacts: the same frames' network
+  ContactNetwork network_;                    // reused from frame to frame
   std::optional<OutputSchedule> vtk_schedule_;
   std::unique_ptr<TrajectoryCsvWriter> csv_;
   std::optional<OutputSchedule> csv_schedule_;

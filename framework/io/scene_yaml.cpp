@@ -501,7 +501,7 @@ void read_outputs(const YamlReader& r, const YAML::Node& n, Scene& s) {
   r.allow_keys(n, "outputs", {"vtk", "trajectory_csv"});
   if (const YAML::Node v = n["vtk"]) {
     const std::string key = "outputs.vtk";
-    r.allow_keys(v, key, {"folder", "every_steps", "every_time", "format"});
+    r.allow_keys(v, key, {"folder", "every_steps", "every_time", "format", "contacts"});
     VtkOutput out;
     out.folder = r.text(r.child(v, key, "folder"), key + ".folder");
     if (out.folder.empty())
@@ -516,6 +516,11 @@ void read_outputs(const YamlReader& r, const YAML::Node& n, Scene& s) {
       else
         r.fail(key + ".format", fmt::format("must be 'binary' or 'ascii', got '{}'", shown(f)),
                v["format"]);
+    }
+    if (const YAML::Node c = v["contacts"]) {
+      if (!c.IsScalar() || (c.Scalar() != "true" && c.Scalar() != "false"))
+        r.fail(key + ".contacts", "must be true or false", c);
+      out.contacts = c.Scalar() == "true";
     }
     s.outputs.vtk = out;
   }

@@ -147,6 +147,89 @@ void VtkSeriesWriter::write_frame(double time, const Particles& p) {
   write_collection();
 }
 
+void VtkSeriesWriter::write_contacts(double time, const Particles& p,
+                                     const ContactNetwork& network) {
+  const std::size_t n = p.size(), nw = network.walls.size(), np = network.pairs.size();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(n + nw));
+  for (std::size_t i = 0; i < n; ++i)
+    points->SetPoint(static_cast<vtkIdType>(i), p.position[i].x(), p.position[i].y(),
+                     p.position[i].z());
+  vtkNew<vtkCellArray> verts, lines;
+  for (std::size_t k = 0; k < nw; ++k) {
+    const Vec3& x = network.walls[k].point;
+    const auto id = static_cast<vtkIdType>(n + k);
+    points->SetPoint(id, x.x(), x.y(), x.z());
+    verts->InsertNextCell(1, &id);
+  }
+  for (const ContactRecord& c : network.pairs) {
+    const std::array<vtkIdType, 2> ends{static_cast<vtkIdType>(c.i), static_cast<vtkIdType>(c.j)};
+    lines->InsertNextCell(2, ends.data());
+  }
+  vtkNew<vtkPolyData> data;
+  data->SetPoints(points);
+  data->SetVerts(verts);
+  data->SetLines(lines);
+
+  // Cell data follow VTK's cell order in a polydata: the vertices (walls), then the lines.
+  std::vector<const ContactRecord*> cells;
+  cells.reserve(nw + np);
+  for (const ContactRecord& c : network.walls)
+    cells.push_back(&c);
+  for (const ContactRecord& c : network.pairs)
+    cells.push_back(&c);
+  const auto vectors = [&](const char* name, auto of) {
+    std::vector<Vec3> v;
+    v.reserve(cells.size());
+    for (const ContactRecord* c : cells)
+      v.push_back(of(*c));
+    return vector_array(name, v);
+  };
+  vtkNew<vtkDoubleArray> fn, overlap;
+  fn->SetName("normal_force");
+  overlap->SetName("overlap");
+  vtkNew<vtkIntArray> sliding, id_i, id_j, wall;
+  sliding->SetName("sliding");
+  id_i->SetName("id_i");
+  id_j->SetName("id_j");
+  wall->SetName("wall");
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    const ContactRecord& c = *cells[k];
+    const bool is_wall = k < nw;
+    fn->InsertNextValue(c.normal_force);
+    overlap->InsertNextValue(c.overlap);
+    sliding->InsertNextValue(c.sliding ? 1 : 0);
+    id_i->InsertNextValue(p.id[c.i]);
+    id_j->InsertNextValue(is_wall ? -1 : p.id[c.j]);
+    wall->InsertNextValue(is_wall ? static_cast<int>(c.j) : -1);
+  }
+  vtkCellData* cd = data->GetCellData();
+  cd->AddArray(fn);
+  cd->AddArray(vectors("normal_force_vector",
+                       [](const ContactRecord& c) { return Vec3(c.normal_force * c.normal); }));
+  cd->AddArray(
+      vectors("tangential_force", [](const ContactRecord& c) { return c.tangential_force; }));
+  cd->AddArray(vectors("force", [](const ContactRecord& c) { return c.force(); }));
+  cd->AddArray(vectors("normal", [](const ContactRecord& c) { return c.normal; }));
+  cd->AddArray(vectors("contact_point", [](const ContactRecord& c) { return c.point; }));
+  cd->AddArray(overlap);
+  cd->AddArray(sliding);
+  cd->AddArray(id_i);
+  cd->AddArray(id_j);
+  cd->AddArray(wall);
+  cd->SetActiveScalars("normal_force");
+  vtkNew<vtkDoubleArray> t;
+  t->SetName("TimeValue");
+  t->InsertNextValue(time);
+  data->GetFieldData()->AddArray(t);
+
+  const std::string name = fmt::format("{}_{:06d}.vtp", basename_, frames_.size());
+  write_polydata(data, fs::path(folder_) / name, encoding_);
+  frames_.emplace_back(time, name);
+  write_collection();
+}
+
 void VtkSeriesWriter::write_collection() const {
   vtkNew<vtkXMLDataElement> root;
   root->SetName("VTKFile");

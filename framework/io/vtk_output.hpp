@@ -5,6 +5,7 @@
 // renamed, and the collection is rewritten (also by rename) after every frame, so a run that
 // stops early leaves a .pvd whose every listed frame exists and is whole.
 #include "base/particles.hpp"
+#include "contact/contact_network.hpp"
 #include "scene/scene.hpp"
 #include "walls/plane.hpp"
 
@@ -18,11 +19,20 @@ class VtkSeriesWriter {
 public:
   // Creates the folder; throws std::runtime_error naming it if that fails.
   static constexpr const char* kDefaultBasename = "particles";
+  static constexpr const char* kContactsBasename = "contacts";
   static constexpr const char* kWallsFile = "walls.vtp";
   VtkSeriesWriter(std::string folder, VtkEncoding encoding,
                   std::string basename = kDefaultBasename);
 
   void write_frame(double time, const Particles& p);
+  // The contact network at the state p as one frame (the series' basename is then `contacts`):
+  // points are the particle centres, then each wall contact's point; a line cell joins the
+  // centres of each touching pair, a vertex cell marks each wall contact, with cell data in
+  // VTK's cell order (vertices first, then lines): normal_force (N, signed, > 0 repulsive),
+  // normal_force_vector, tangential_force, force (their sum: on i from j; j gets -force),
+  // normal (from j or the wall to i), contact_point, overlap (m), sliding (0/1), id_i, id_j
+  // (particle ids; -1 for a wall) and wall (its index; -1 for a pair).
+  void write_contacts(double time, const Particles& p, const ContactNetwork& network);
   // The walls, each a polygon: the plane clipped to the box around the walls and particles.
   void write_walls(const std::vector<PlaneWall>& walls, const Particles& p);
 

@@ -136,6 +136,7 @@ struct VtkOutput {
   std::string folder; // holds particles.pvd, particles_NNNNNN.vtp, walls.vtp
   Cadence cadence;
   VtkEncoding encoding = VtkEncoding::Binary;
+  bool contacts = false; // also contacts.pvd, contacts_NNNNNN.vtp: the contact network
 };
 
 struct TrajectoryCsvOutput {

@@ -235,7 +235,9 @@ public:
     }
     return e;
   }
-  void contact_network(const Particles& p, ContactNetwork& out) const override {
+  // Cold: written for output frames only, it is compiled for size, so that it takes nothing
+  // from the inlining budget of the contact loops in the same translation unit.
+  [[gnu::cold]] void contact_network(const Particles& p, ContactNetwork& out) const override {
     out.clear();
     // Wall contacts: the candidates with a search, else every particle slot x wall; the entry k
     // is the history's either way.
@@ -330,9 +332,9 @@ private:
     return State{};
   }
   // One contact of the network: the model evaluated on the copy `state` with no step taken.
-  ContactRecord report(const Model& model, const ContactGeometry& g, State state, const Vec3& xi,
-                       std::size_t i, std::size_t j) const {
-    const ContactResult c = model.template evaluate<false>(g, state, 0.0);
+  [[gnu::cold]] ContactRecord report(const Model& model, const ContactGeometry& g, State state,
+                                     const Vec3& xi, std::size_t i, std::size_t j) const {
+    const ContactReport c = model.template evaluate<false, false, ContactReport>(g, state, 0.0);
     ContactRecord r;
     r.i = static_cast<std::uint32_t>(i);
     r.j = static_cast<std::uint32_t>(j);

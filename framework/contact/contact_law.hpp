@@ -36,7 +36,9 @@ struct ContactGeometry {
   // Set only for a model with rolling resistance (ContactModel::has_rolling):
   Vec3 rolling_velocity = Vec3::Zero(); // w_i - w_j, rad/s
   double rolling_inertia = 0.0; // the bodies' moments about the contact point in series, kg m^2
-  double normal_rate() const { return -normal.dot(relative_velocity); } // d(overlap)/dt
+  // d(overlap)/dt. Always inlined: in simulation.cpp's twelve instantiations of the contact
+  // loops GCC 12 once left it a call in the loops once the contact-network report used it too.
+  [[gnu::always_inline]] double normal_rate() const { return -normal.dot(relative_velocity); }
 };
 
 // What a contact does over its bodies at one instant.
@@ -46,8 +48,12 @@ struct ContactResult {
   Vec3 torque_j = Vec3::Zero(); // N m about j's centre (unused for a wall)
   double stored_energy = 0.0;   // J, held by the contact's springs
   double dissipation = 0.0;     // W, power taken out by dashpots and sliding (>= 0 when physical)
-  // For reports (ForceField::contact_network); the contact loops never read them, so once the
-  // law is inlined nothing computes them there.
+};
+
+// A contact's result with what a report of the network needs besides (ForceField::
+// contact_network). Only the report asks for it (ContactModel::evaluate<..., ContactReport>):
+// the contact loops' ContactResult is the one they always had, so their code is unchanged.
+struct ContactReport : ContactResult {
   double normal_force = 0.0; // N, the normal law's signed force on i along the normal
   bool sliding = false;      // the tangential law is at its Coulomb limit (tangential.hpp)
 };
@@ -114,8 +120,8 @@ struct NoTangential {
   static constexpr bool exerts_torque = false;
   static constexpr const char* name = "none";
   bool operator==(const NoTangential&) const = default;
-  template <bool kEnergies>
-  void add(const ContactGeometry&, double, State&, double, ContactResult&) const {}
+  template <bool kEnergies, class Out>
+  void add(const ContactGeometry&, double, State&, double, Out&) const {}
   double frequency_ratio(const PairProperties&) const { return 0.0; }
 };
 using NoRolling = NoTangential;
@@ -161,14 +167,17 @@ struct ContactModel {
 
   // kContinued: the normal force without its clamp, continued smoothly, as a frozen contact
   // that acts (normal_acts) uses it between the events that event_rk4 locates.
-  template <bool kEnergies = true, bool kContinued = false>
-  ContactResult evaluate(const ContactGeometry& g, State& state, double dt) const {
-    ContactResult out;
+  // Out: ContactResult, or ContactReport for a report of the network (also its normal force and
+  // the tangential law's sliding flag).
+  template <bool kEnergies = true, bool kContinued = false, class Out = ContactResult>
+  Out evaluate(const ContactGeometry& g, State& state, double dt) const {
+    Out out;
     const double rate = g.normal_rate();
     const double fn = kContinued ? normal.unclamped_force(g.overlap, rate, g.pair)
                                  : normal.normal_force(g.overlap, rate, g.pair);
     out.force = fn * g.normal;
-    out.normal_force = fn;
+    if constexpr (std::is_same_v<Out, ContactReport>)
+      out.normal_force = fn;
     if constexpr (kEnergies) {
       out.stored_energy = normal.stored_energy(g.overlap, g.pair);
       out.dissipation = normal.dissipation(g.overlap, rate, g.pair);

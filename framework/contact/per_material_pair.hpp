@@ -85,9 +85,8 @@ public:
   using MaterialTable<Law>::MaterialTable;
   using MaterialTable<Law>::of;
 
-  template <bool kEnergies>
-  void add(const ContactGeometry& g, double bound, State& state, double dt,
-           ContactResult& out) const {
+  template <bool kEnergies, class Out>
+  void add(const ContactGeometry& g, double bound, State& state, double dt, Out& out) const {
     of(g.pair).template add<kEnergies>(g, bound, state, dt, out);
   }
   double frequency_ratio(const PairProperties& pp) const { return of(pp).frequency_ratio(pp); }

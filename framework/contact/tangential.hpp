@@ -14,6 +14,7 @@
 #include "contact/contact_law.hpp"
 
 #include <cmath>
+#include <type_traits>
 
 namespace vdem {
 
@@ -24,9 +25,9 @@ struct TangentialHistory {
 // The spring-dashpot step shared by both laws: rotates the history into the tangent plane,
 // advances it by the sliding velocity over dt, applies the Coulomb limit, and adds the force on i
 // and the torques to out. Returns whether the contact slides (the limit acts).
-template <bool kEnergies>
+template <bool kEnergies, class Out>
 bool coulomb_spring_dashpot(const ContactGeometry& g, double k_t, double eta_t, double mu,
-                            double bound, TangentialHistory& h, double dt, ContactResult& out) {
+                            double bound, TangentialHistory& h, double dt, Out& out) {
   const Vec3& n = g.normal;
   const Vec3 vt = g.relative_velocity - g.relative_velocity.dot(n) * n;
   Vec3 xi = h.xi;
@@ -46,13 +47,15 @@ bool coulomb_spring_dashpot(const ContactGeometry& g, double k_t, double eta_t, 
   }
   h.xi = xi;
   out.force += ft;
-  // Reported (ContactResult::sliding): at the limit to a relative kAtLimit. A report evaluates
+  // Reported (ContactReport::sliding): at the limit to a relative kAtLimit. A report evaluates
   // the stored history with no step (dt = 0), where a contact that slid at the last step gives
   // back its capped force through xi's reset, -k_t xi - eta_t v_t, to a few ulps of the larger
   // of |F_t| and eta_t |v_t|, either side of the limit; kAtLimit leaves a margin of 1e6 over it.
-  constexpr double kAtLimit = 1e-9;
   // A contact without friction (mu F_b = 0: mu = 0, or no normal force) is not reported sliding.
-  out.sliding = cap > 0.0 && (slides || f2 >= cap * cap * (1.0 - 2.0 * kAtLimit));
+  if constexpr (std::is_same_v<Out, ContactReport>) {
+    constexpr double kAtLimit = 1e-9;
+    out.sliding = cap > 0.0 && (slides || f2 >= cap * cap * (1.0 - 2.0 * kAtLimit));
+  }
   // The force acts at the contact point, -lever_i n from i's centre and +lever_j n from j's
   // (where j feels -F_t): both torques are -lever (n x F_t).
   const Vec3 nxf = n.cross(ft);
@@ -83,8 +86,8 @@ struct LinearTangential {
 
   bool operator==(const LinearTangential&) const = default;
 
-  template <bool kEnergies>
-  void add(const ContactGeometry& g, double bound, State& s, double dt, ContactResult& out) const {
+  template <bool kEnergies, class Out>
+  void add(const ContactGeometry& g, double bound, State& s, double dt, Out& out) const {
     coulomb_spring_dashpot<kEnergies>(g, k_t, eta_per_sqrt_m * std::sqrt(g.pair.m_eff), mu, bound,
                                       s, dt, out);
   }
@@ -111,8 +114,8 @@ struct MindlinTangential {
 
   bool operator==(const MindlinTangential&) const = default;
 
-  template <bool kEnergies>
-  void add(const ContactGeometry& g, double bound, State& s, double dt, ContactResult& out) const {
+  template <bool kEnergies, class Out>
+  void add(const ContactGeometry& g, double bound, State& s, double dt, Out& out) const {
     const double k_t = 8.0 * gstar * std::sqrt(g.pair.r_eff * std::max(g.overlap, 0.0));
     if (!(k_t > 0.0)) { // no contact area: no tangential force, no history
       s.xi.setZero();
@@ -163,8 +166,8 @@ struct RollingResistance {
 
   bool operator==(const RollingResistance&) const = default;
 
-  template <bool kEnergies>
-  void add(const ContactGeometry& g, double bound, State& s, double dt, ContactResult& out) const {
+  template <bool kEnergies, class Out>
+  void add(const ContactGeometry& g, double bound, State& s, double dt, Out& out) const {
     const Vec3& n = g.normal;
     Vec3 wr = g.rolling_velocity;
     wr -= wr.dot(n) * n;

@@ -118,6 +118,22 @@ int verify_suite(const Registry& reg, const std::vector<std::string>& only_cases
   return r.passed() ? 0 : kFail;
 }
 
+// The energy balance of a scene with `energy: true` (doc/physics.md section 11): the start,
+// the end, what each part dissipated, and what does not close.
+void print_energy(const EnergyBalance& start, const EnergyBalance& end) {
+  fmt::print("energy (J; potential -m g . x, zero with the centres at the origin):\n");
+  for (const auto* b : {&start, &end})
+    fmt::print("  {}  kinetic {:.9g} + rotational {:.9g} + potential {:.9g} + stored {:.9g} = "
+               "{:.9g}\n",
+               b == &start ? "start     " : "end       ", b->kinetic_translational,
+               b->kinetic_rotational, b->potential, b->stored, b->mechanical());
+  fmt::print("  dissipated normal {:.9g} + tangential {:.9g} + sliding {:.9g} + rolling {:.9g} + "
+             "stiffness {:.9g} = {:.9g}\n",
+             end.normal, end.tangential, end.sliding, end.rolling, end.stiffness, end.dissipated());
+  fmt::print("  balance   end + dissipated - start = {:.3g} J ({:.3g} of the initial energy)\n",
+             end.error(), end.error() / std::abs(end.initial));
+}
+
 template <class Engine> void print_summary(const Engine& e, double seconds) {
   const Particles& p = e.particles();
   fmt::print("finished at t = {:.6g} s after {} steps of {:.6g} s ({}), {:.3f} s wall\n", e.time(),
@@ -126,6 +142,11 @@ template <class Engine> void print_summary(const Engine& e, double seconds) {
     fmt::print("  particle {}: x = [{:.9g}, {:.9g}, {:.9g}] m, v = [{:.6g}, {:.6g}, {:.6g}] m/s\n",
                p.id[i], p.position[i].x(), p.position[i].y(), p.position[i].z(), p.velocity[i].x(),
                p.velocity[i].y(), p.velocity[i].z());
+  if (const std::optional<EnergyBalance> b = e.energy())
+    print_energy(*e.energy_at_start(), *b);
+  else if (e.forces().energy_accounting())
+    fmt::print("energy: no balance for a resumed run (the contacts' energies at the resumed state "
+               "are not in the checkpoint)\n");
 }
 
 // Scene state -> a new Scene starting from it (positions, velocities, spins), so that every timed

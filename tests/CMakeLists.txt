@@ -12,6 +12,7 @@ add_executable(vdem_unit_tests
   test_material_pairs.cpp
   test_friction.cpp
   test_damping.cpp
+  test_energy.cpp
   test_engine.cpp
   test_event_clamp.cpp
   test_gas.cpp
@@ -79,7 +80,8 @@ set(bad_scenes
   checkpoint_no_cadence "checkpoint: missing required key: every_steps or every_time"
   checkpoint_empty_file "checkpoint\\.file: must not be empty"
   checkpoint_unknown_key "checkpoint\\.every: unknown key"
-  checkpoint_is_csv "checkpoint\\.file: 'out/bad/run\\.csv' is the trajectory CSV")
+  checkpoint_is_csv "checkpoint\\.file: 'out/bad/run\\.csv' is the trajectory CSV"
+  energy_not_a_flag ":15: energy: must be true or false")
 while(bad_scenes)
   list(POP_FRONT bad_scenes name regex)
   add_test(NAME cli.bad_scene.${name}

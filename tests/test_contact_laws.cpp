@@ -182,7 +182,7 @@ TEST(ContactModel, FrictionlessModelIsItsNormalLawAndCarriesNoState) {
   EXPECT_EQ(r.torque_i, Vec3::Zero());
   EXPECT_EQ(r.torque_j, Vec3::Zero());
   EXPECT_DOUBLE_EQ(r.stored_energy, 0.5e-3);
-  EXPECT_NEAR(r.dissipation, 13.626492365301957 * 0.04, 1e-12);
+  EXPECT_NEAR(r.dissipated.normal, 13.626492365301957 * 0.04, 1e-12);
   // The hot loops ask for no energies and get the same force.
   const ContactResult fast = m.evaluate<false>(g, state, 1e-6);
   EXPECT_EQ(fast.force, r.force);

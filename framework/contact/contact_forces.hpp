@@ -28,6 +28,33 @@
 
 namespace vdem {
 
+// The contacts' share of a run's energy balance (doc/physics.md section 11), kept only when a
+// scene asks for it (enable_energy_accounting): what the springs hold and the dissipation powers
+// at the last evaluation, and the energies the history springs lost since accounting began.
+struct ContactEnergy {
+  double stored = 0.0;     // J, every touching contact's springs at the last evaluated state
+  double normal = 0.0;     // W, the normal dashpots (ContactDissipation::normal), summed
+  double tangential = 0.0; // W, the tangential dashpots
+  double rolling = 0.0;    // W, the rolling dashpots and constant torques
+  double stiffness =
+      0.0;              // W, the work of stiffnesses that follow the overlap (Mindlin, Hertz's k_r)
+  double sliding = 0.0; // W, fed to the tangential springs (ContactDissipation::sliding)
+  double rolling_slip = 0.0;      // W, fed to the rolling springs
+  double stored_tangential = 0.0; // J, the tangential springs' part of `stored`
+  double stored_rolling = 0.0;    // J, the rolling springs' part
+  void add(const ContactResult& c) {
+    stored += c.stored_energy;
+    stored_tangential += c.stored_tangential;
+    stored_rolling += c.stored_rolling;
+    normal += c.dissipated.normal;
+    tangential += c.dissipated.tangential;
+    rolling += c.dissipated.rolling;
+    stiffness += c.dissipated.stiffness;
+    sliding += c.dissipated.sliding;
+    rolling_slip += c.dissipated.rolling_slip;
+  }
+};
+
 class ForceField {
 public:
   ForceField(std::vector<PlaneWall> walls, Vec3 gravity, std::unique_ptr<NeighborSearch> search,
@@ -60,6 +87,13 @@ public:
   // Whether the contact model exerts torques (then the particles must rotate).
   virtual bool exerts_torque() const = 0;
   virtual bool has_history() const = 0;
+
+  // Energy accounting, opt-in: from the next evaluation on, each evaluation also sums the
+  // contacts' energies (ContactEnergy). It takes other loops, chosen once per evaluation, and the
+  // engine then takes no fused pass, so a scene that does not ask runs the loops it always ran.
+  void enable_energy_accounting() { energy_ = true; }
+  bool energy_accounting() const { return energy_; }
+  const ContactEnergy& contact_energy() const { return energy_tally_; }
 
   // The per-contact history that carries over between steps, as plain tables (none for a model
   // without history), and back at a state p whose positions it was taken at: the lists are
@@ -140,6 +174,8 @@ protected:
   std::vector<double> clearance2_; // and its square, m^2 (negative: measure at the next step)
   bool frozen_ = false;
   double deepest_wall_overlap_ratio_ = 0.0;
+  bool energy_ = false;
+  ContactEnergy energy_tally_;
 };
 
 template <class Model> class ContactForces final : public ForceField {
@@ -154,6 +190,18 @@ public:
         pair_model_(std::move(pair_model)), wall_model_(std::move(wall_model)), dt_(dt) {}
 
   void evaluate(Particles& p) override {
+    if (energy_) [[unlikely]] {
+      evaluate_loops<true>(p);
+      return;
+    }
+    evaluate_loops<false>(p);
+  }
+
+  // kE: also sum the contacts' energies into energy_tally_ (one tally per thread of the pair
+  // loop, added in thread order, so a run is repeatable).
+  template <bool kE> void evaluate_loops(Particles& p) {
+    [[maybe_unused]] ContactEnergy tally;
+    ContactEnergy* const t = kE ? &tally : nullptr;
     const std::size_t n = p.size();
     deepest_wall_overlap_ratio_ = 0.0;
     const bool rot = rotating(p);
@@ -167,21 +215,23 @@ public:
       if (!frozen_)
         refresh_lists(p);
       for (std::size_t k = 0; k < wall_candidates_.size(); ++k)
-        wall_contact(p, wall_candidates_[k].particle, wall_candidates_[k].wall, k);
-      pair_contacts(p);
+        wall_contact<kE>(p, wall_candidates_[k].particle, wall_candidates_[k].wall, k, t);
+      pair_contacts<kE>(p, t);
       for_each_index(n, threads_, [&](std::size_t i) {
         p.acceleration[i] = p.force[i] * p.inv_mass[i] + gravity_;
         if (rot)
           p.angular_acceleration[i] = p.torque[i] * p.inv_inertia[i];
       });
-    } else if (frozen_) {
+    } else if (frozen_ || kE) { // with energies, this loop too: no fused pass
+      if constexpr (kE)
+        begin_particle_pass(p); // sizes the wall history
       for (std::size_t i = 0; i < n; ++i) {
         p.force[i].setZero();
         p.contacts[i] = 0;
         if (rot)
           p.torque[i].setZero();
         for (std::size_t w = 0; w < planes_.size(); ++w)
-          wall_contact(p, i, w, i * planes_.size() + w);
+          wall_contact<kE>(p, i, w, i * planes_.size() + w, t);
         p.acceleration[i] = p.force[i] * p.inv_mass[i] + gravity_;
         if (rot)
           p.angular_acceleration[i] = p.torque[i] * p.inv_inertia[i];
@@ -193,6 +243,8 @@ public:
         p.acceleration[i] = particle_acceleration(p, i, p.position[i], deepest);
       end_particle_pass(deepest);
     }
+    if constexpr (kE)
+      energy_tally_ = tally;
   }
 
   void freeze(const Particles& p) override {
@@ -333,24 +385,39 @@ private:
   static constexpr std::uint8_t kApart = 0, kActs = 1, kClamped = 2;
 
   // The contact's result through the model: while frozen, continued as its frozen state says.
+  template <bool kE>
   ContactResult result(const Model& model, const ContactGeometry& g, State& state,
                        std::uint8_t frozen_state) const {
     if (!frozen_)
-      return model.template evaluate<false>(g, state, dt_);
-    if (frozen_state == kClamped)
+      return model.template evaluate<kE>(g, state, dt_);
+    if (frozen_state == kClamped) {
+      if constexpr (kE) { // no force, but its spring's energy and release, as unfrozen
+        ContactResult r = model.template evaluate<kE>(g, state, dt_);
+        r.force.setZero();
+        r.torque_i.setZero();
+        r.torque_j.setZero();
+        r.dissipated.normal = -model.normal.elastic_force(g.overlap, g.pair) * g.normal_rate();
+        return r;
+      }
       return {};
-    return model.template evaluate<false, true>(g, state, dt_);
+    }
+    return model.template evaluate<kE, true>(g, state, dt_);
   }
 
+  template <bool kE>
   ContactResult wall_result(const Particles& p, std::size_t i, std::size_t w, double delta,
                             std::size_t entry) {
     const ContactGeometry g = wall_geometry(p, i, planes_[w], delta);
     State scratch{};
     State& state = history_of(wall_history_, entry, scratch);
-    return result(wall_model_, g, state, frozen_ ? wall_active_[entry] : kActs);
+    return result<kE>(wall_model_, g, state, frozen_ ? wall_active_[entry] : kActs);
   }
-  void apply_wall(Particles& p, std::size_t i, std::size_t w, double delta, std::size_t entry) {
-    const ContactResult c = wall_result(p, i, w, delta, entry);
+  template <bool kE>
+  void apply_wall(Particles& p, std::size_t i, std::size_t w, double delta, std::size_t entry,
+                  ContactEnergy* tally) {
+    const ContactResult c = wall_result<kE>(p, i, w, delta, entry);
+    if constexpr (kE)
+      tally->add(c);
     p.force[i] += c.force;
     if (rotating(p))
       p.torque[i] += c.torque_i;
@@ -486,7 +553,9 @@ private:
     }
   }
 
-  void wall_contact(Particles& p, std::size_t i, std::size_t w, std::size_t entry) {
+  template <bool kE>
+  void wall_contact(Particles& p, std::size_t i, std::size_t w, std::size_t entry,
+                    ContactEnergy* tally) {
     double delta = overlap(planes_[w], p.position[i], p.radius[i]);
     if (frozen_) {
       if (!wall_active_[entry])
@@ -496,7 +565,7 @@ private:
       end_history(wall_history_, entry);
       return;
     }
-    apply_wall(p, i, w, delta, entry);
+    apply_wall<kE>(p, i, w, delta, entry, tally);
     deepest_wall_overlap_ratio_ = std::max(deepest_wall_overlap_ratio_, delta / p.radius[i]);
   }
 
@@ -517,8 +586,10 @@ private:
     Vec3 f, t;
   };
   // Inlined: a call per row costs as much as a short row's work.
+  template <bool kE>
   [[gnu::always_inline]] void pair_row(Particles& p, std::size_t i, const HalfList& list,
-                                       std::size_t direct_end, std::vector<Ghost>* ghosts) {
+                                       std::size_t direct_end, std::vector<Ghost>* ghosts,
+                                       ContactEnergy* tally) {
     const Vec3 xi = p.position[i];
     const double ri = p.radius[i];
     const bool rot = rotating(p);
@@ -536,7 +607,9 @@ private:
           pair_geometry(p, i, j, d, dist, frozen_ ? acting_overlap(reach - dist) : reach - dist);
       State scratch{};
       State& state = history_of(pair_history_, k, scratch);
-      const ContactResult c = result(pair_model_, g, state, frozen_ ? pair_active_[k] : kActs);
+      const ContactResult c = result<kE>(pair_model_, g, state, frozen_ ? pair_active_[k] : kActs);
+      if constexpr (kE)
+        tally->add(c);
       p.force[i] += c.force;
       ++p.contacts[i];
       if (rot)
@@ -552,7 +625,7 @@ private:
     }
   }
 
-  void pair_contacts(Particles& p) {
+  template <bool kE> void pair_contacts(Particles& p, ContactEnergy* tally) {
     const HalfList& list = search_->pairs();
     const std::size_t n = p.size();
 #ifdef _OPENMP
@@ -562,6 +635,8 @@ private:
     // the order of a few sums. A row's history entries belong to its thread alone.
     if (runs_parallel(n, threads_)) {
       ghosts_.resize(static_cast<std::size_t>(threads_));
+      if constexpr (kE)
+        thread_tallies_.assign(static_cast<std::size_t>(threads_), ContactEnergy{});
 #pragma omp parallel num_threads(threads_)
       {
         const auto t = static_cast<std::size_t>(omp_get_thread_num());
@@ -569,9 +644,20 @@ private:
         const std::size_t begin = n * t / nt, end = n * (t + 1) / nt;
         std::vector<Ghost>& g = ghosts_[t];
         g.clear();
+        ContactEnergy* const mine = kE ? &thread_tallies_[t] : nullptr;
         for (std::size_t i = begin; i < end; ++i)
-          pair_row(p, i, list, end, &g);
+          pair_row<kE>(p, i, list, end, &g, mine);
       }
+      if constexpr (kE)
+        for (const ContactEnergy& e : thread_tallies_) {
+          ContactResult r;
+          r.stored_energy = e.stored;
+          r.stored_tangential = e.stored_tangential;
+          r.stored_rolling = e.stored_rolling;
+          r.dissipated = {e.normal,    e.tangential, e.rolling,
+                          e.stiffness, e.sliding,    e.rolling_slip};
+          tally->add(r);
+        }
       const bool rot = rotating(p);
       for (const std::vector<Ghost>& g : ghosts_)
         for (const Ghost& h : g) {
@@ -584,7 +670,7 @@ private:
     }
 #endif
     for (std::size_t i = 0; i < n; ++i)
-      pair_row(p, i, list, n, &unused_ghosts_); // j < n always: none is queued
+      pair_row<kE>(p, i, list, n, &unused_ghosts_, tally); // j < n always: none is queued
   }
 
   Model pair_model_;
@@ -593,6 +679,7 @@ private:
   std::vector<WallCandidate> wall_candidates_;
   std::vector<std::vector<Ghost>> ghosts_;
   std::vector<Ghost> unused_ghosts_;
+  std::vector<ContactEnergy> thread_tallies_; // energy accounting: one per thread of the pair loop
   ContactHistory<State> pair_history_, wall_history_;
   std::vector<std::uint8_t> wall_active_, pair_active_;   // the frozen set
   mutable std::vector<std::uint8_t> wall_now_, pair_now_; // scratch for changed()

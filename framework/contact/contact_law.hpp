@@ -39,13 +39,32 @@ struct ContactGeometry {
   double normal_rate() const { return -normal.dot(relative_velocity); } // d(overlap)/dt
 };
 
+// What a contact takes out of the bodies' mechanical energy at one evaluation, by part
+// (doc/physics.md section 11): powers, W, at the evaluated state, which the engine integrates over
+// the step with the weights its integrator gives the accelerations. The two history springs'
+// parts are what the bodies feed each spring (plus what a stiffening law adds to it): the
+// engine subtracts the spring's change of energy, so that what is left is its slip.
+struct ContactDissipation {
+  double normal = 0.0; // W: the normal dashpot (and a clamped spring's release), (F_n - F_el) rate
+  double tangential = 0.0;   // W: the tangential dashpot, eta_t |v_t|^2, sticking or sliding
+  double rolling = 0.0;      // W: the rolling dashpot (epsd), or the constant torque's -M . w_r
+  double stiffness = 0.0;    // W: minus the rate at which a stiffness that follows the overlap
+                             // (Mindlin's k_t, Hertz's k_r) changes the springs' energy at fixed
+                             // history; negative while the contact loads (the model's own work)
+  double sliding = 0.0;      // W: into the tangential spring, k_t xi . v_t (+ the stiffening)
+  double rolling_slip = 0.0; // W: into the rolling spring, -M_k . w_r (+ the stiffening)
+};
+
 // What a contact does over its bodies at one instant.
 struct ContactResult {
   Vec3 force = Vec3::Zero();    // on i, N; j gets -force
   Vec3 torque_i = Vec3::Zero(); // N m about i's centre
   Vec3 torque_j = Vec3::Zero(); // N m about j's centre (unused for a wall)
-  double stored_energy = 0.0;   // J, held by the contact's springs
-  double dissipation = 0.0;     // W, power taken out by dashpots and sliding (>= 0 when physical)
+  // Filled only by evaluate<true>:
+  double stored_energy = 0.0;     // J, held by the contact's springs (normal, tangential, rolling)
+  double stored_tangential = 0.0; // J, the tangential spring's part of it
+  double stored_rolling = 0.0;    // J, the rolling spring's part of it
+  ContactDissipation dissipated;
 };
 
 // A linear(ised) contact as the step check sees it: x'' = -omega0^2 x - 2 zeta omega0 x'.
@@ -165,8 +184,13 @@ struct ContactModel {
                                  : normal.normal_force(g.overlap, rate, g.pair);
     out.force = fn * g.normal;
     if constexpr (kEnergies) {
-      out.stored_energy = normal.stored_energy(g.overlap, g.pair);
-      out.dissipation = normal.dissipation(g.overlap, rate, g.pair);
+      // Hertz's delta^(5/2) has no value below zero; a frozen contact acts there at delta 0.
+      const double d = std::max(g.overlap, 0.0);
+      out.stored_energy =
+          normal.stored_energy(Normal::continues_below_zero ? g.overlap : d, g.pair);
+      // What the bodies lose to the normal force less what its spring stores, for the force
+      // that acts (clamped or continued).
+      out.dissipated.normal = (fn - normal.elastic_force(g.overlap, g.pair)) * rate;
     }
     if constexpr (!std::is_same_v<Tangential, NoTangential> ||
                   !std::is_same_v<Rolling, NoRolling>) {

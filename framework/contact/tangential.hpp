@@ -52,11 +52,19 @@ bool coulomb_spring_dashpot(const ContactGeometry& g, double k_t, double eta_t, 
   out.torque_i -= g.lever_i * nxf;
   out.torque_j -= g.lever_j * nxf;
   if constexpr (kEnergies) {
-    out.stored_energy += 0.5 * k_t * xi.squaredNorm();
-    // The power the tangential force takes from the bodies less what its spring stores: the
-    // dashpot's while sticking; while sliding the spring's length stays at the limit's, so all
-    // of -F_t . v_t is dissipated.
-    out.dissipation += slides ? -ft.dot(vt) : eta_t * vt.squaredNorm();
+    // Sticking, the bodies lose the dashpot's eta_t |v_t|^2 and feed the spring k_t xi . v_t;
+    // sliding, the whole -F_t . v_t = mu F_b |v_t| goes to the spring and its slip. What of
+    // that the spring does not hold is the slip: the engine subtracts the spring's change
+    // (doc/physics.md section 11).
+    const double stored = 0.5 * k_t * xi.squaredNorm();
+    out.stored_energy += stored;
+    out.stored_tangential += stored;
+    if (slides) {
+      out.dissipated.sliding -= ft.dot(vt);
+    } else {
+      out.dissipated.tangential += eta_t * vt.squaredNorm();
+      out.dissipated.sliding += k_t * xi.dot(vt);
+    }
   }
   return slides;
 }
@@ -113,6 +121,14 @@ struct MindlinTangential {
     }
     const double eta_t = damping_factor * std::sqrt(k_t * g.pair.m_eff);
     coulomb_spring_dashpot<kEnergies>(g, k_t, eta_t, mu, bound, s, dt, out);
+    if constexpr (kEnergies) {
+      // k_t grows as sqrt(delta): at fixed xi the spring's energy E_t changes at
+      // (d k_t/dt / k_t) E_t = (rate / (2 delta)) E_t, work the law itself does, which the
+      // spring holds as if the bodies had fed it.
+      const double gain = 0.5 * k_t * s.xi.squaredNorm() * g.normal_rate() / (2.0 * g.overlap);
+      out.dissipated.stiffness -= gain;
+      out.dissipated.sliding += gain;
+    }
   }
   double frequency_ratio(const PairProperties&) const { return std::sqrt(3.5 * kt_over_kn); }
 };
@@ -125,7 +141,6 @@ inline double effective_shear_modulus(double e1, double nu1, double e2, double n
   };
   return 1.0 / (term(e1, nu1) + term(e2, nu2));
 }
-
 
 // Rolling resistance (Ai, Chen, Rotter and Ooi 2011): a torque against the relative rolling
 // of the two bodies, w_r = w_i - w_j without its twisting part along n, as a couple (i gets M,
@@ -168,11 +183,9 @@ struct RollingResistance {
       if (const double w = wr.norm(); w > 0.0)
         m = -cap / w * wr;
       if constexpr (kEnergies)
-        out.dissipation += -m.dot(wr);
+        out.dissipated.rolling += -m.dot(wr);
     } else {
-      const double kn =
-          estar > 0.0 ? 2.0 * estar * std::sqrt(g.pair.r_eff * std::max(g.overlap, 0.0)) : k_n;
-      const double kr = 2.25 * mu_r * mu_r * g.pair.r_eff * g.pair.r_eff * kn;
+      const double kr = rolling_stiffness(g);
       Vec3 mk = s.m_k - s.m_k.dot(n) * n; // keep it in the tangent plane
       if (const double before = s.m_k.norm(), now = mk.norm(); now > 0.0)
         mk *= before / now;
@@ -186,13 +199,32 @@ struct RollingResistance {
       if (!limit && damping > 0.0)
         m -= damping * 2.0 * std::sqrt(g.rolling_inertia * kr) * wr;
       if constexpr (kEnergies) {
-        if (kr > 0.0)
-          out.stored_energy += 0.5 * mk2 / kr;
-        out.dissipation += limit ? -m.dot(wr) : (m - mk).dot(-wr);
+        // As the tangential spring: the bodies feed the spring -M_k . w_r (i gets M, j -M, so
+        // their rotational energy changes at M . w_r), the dashpot takes -(M - M_k) . w_r.
+        if (kr > 0.0) {
+          const double stored = 0.5 * mk.squaredNorm() / kr;
+          out.stored_energy += stored;
+          out.stored_rolling += stored;
+          out.dissipated.rolling_slip -= mk.dot(wr);
+          // Hertz: k_r follows sqrt(delta); at fixed M_k the energy M_k^2 / (2 k_r) changes at
+          // -(rate / (2 delta)) E_r.
+          if (estar > 0.0) {
+            const double gain = -stored * g.normal_rate() / (2.0 * g.overlap);
+            out.dissipated.stiffness -= gain;
+            out.dissipated.rolling_slip += gain;
+          }
+        }
+        out.dissipated.rolling += (m - mk).dot(-wr);
       }
     }
     out.torque_i += m;
     out.torque_j -= m;
+  }
+  // k_r = 2.25 mu_r^2 R*^2 k_n, k_n the normal law's tangent stiffness at this overlap.
+  double rolling_stiffness(const ContactGeometry& g) const {
+    const double kn =
+        estar > 0.0 ? 2.0 * estar * std::sqrt(g.pair.r_eff * std::max(g.overlap, 0.0)) : k_n;
+    return 2.25 * mu_r * mu_r * g.pair.r_eff * g.pair.r_eff * kn;
   }
   // The rolling spring's mode, sqrt(k_r / I_r), against the normal sqrt(k_n / m*): for solid
   // spheres 1/I_r = 1/(1.4 m_i r_i^2) + 1/(1.4 m_j r_j^2) and R* < r_i, r_j, so

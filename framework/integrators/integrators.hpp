@@ -91,6 +91,10 @@ template <class Scheme> struct Staged {
 // Semi-implicit (symplectic) Euler, MFIX EULER: u += dt a(n); q += dt u(n+1).
 struct SymplecticEuler : Staged<SymplecticEuler> {
   static constexpr const char* name = "symplectic_euler";
+  // The weights, in units of dt, that the scheme's velocity update gives the rates of the
+  // evaluations at the step's end, its start and the step before (the engine integrates the
+  // contacts' dissipation powers with them, doc/physics.md section 11): here a(n) alone.
+  static constexpr double kRateWeights[3] = {0.0, 1.0, 0.0};
   template <Block B> void pre_force(std::size_t, Vec3& q, Vec3& u, const Vec3& a, double dt) const {
     u += dt * a;
     if constexpr (B == Block::Translation)
@@ -104,6 +108,7 @@ struct SymplecticEuler : Staged<SymplecticEuler> {
 // section 7).
 struct VelocityVerlet : Staged<VelocityVerlet> {
   static constexpr const char* name = "velocity_verlet";
+  static constexpr double kRateWeights[3] = {0.5, 0.5, 0.0}; // half kicks with a(n), a(n+1)
   template <Block B> void pre_force(std::size_t, Vec3& q, Vec3& u, const Vec3& a, double dt) const {
     u += 0.5 * dt * a;
     if constexpr (B == Block::Translation)
@@ -117,8 +122,9 @@ struct VelocityVerlet : Staged<VelocityVerlet> {
 // advances the angular velocity the same way).
 struct AdamsBashforthMfix : Staged<AdamsBashforthMfix> {
   static constexpr const char* name = "adams_bashforth_mfix";
-  std::vector<Vec3> previous_acceleration;         // a(n-1), translation
-  std::vector<Vec3> previous_angular_acceleration; // alpha(n-1), rotation
+  static constexpr double kRateWeights[3] = {0.0, 1.5, -0.5}; // 3/2 a(n) - 1/2 a(n-1)
+  std::vector<Vec3> previous_acceleration;                    // a(n-1), translation
+  std::vector<Vec3> previous_angular_acceleration;            // alpha(n-1), rotation
 
   // Empty before the first step (prepare then takes a(n-1) = a(n)).
   IntegratorHistory history() const {
@@ -168,6 +174,8 @@ struct AdamsBashforthMfix : Staged<AdamsBashforthMfix> {
 // about 45 RK4 substeps per event.
 struct EventRk4 {
   static constexpr const char* name = "event_rk4";
+  // Its stages are not kept: the trapezoid on the step's two ends (second order).
+  static constexpr double kRateWeights[3] = {0.5, 0.5, 0.0};
   static constexpr bool staged = false;
   // Per first-order pair: the start values and rates, the current stage's rates and their
   // weighted sum; kept between steps, so no allocation per step.

@@ -588,8 +588,8 @@ std::string canonical(const YAML::Node& n) {
 // Scene::fingerprint: the keys that determine the numbers, each by the hash of its canonical
 // value; the particles by their loaded values (a particle file's content, not its name).
 void fill_fingerprint(const YAML::Node& root, Scene& s) {
-  static const std::set<std::string> not_numbers = {"end_time", "outputs", "checkpoint",
-                                                    "stability_check", "particles"};
+  static const std::set<std::string> not_numbers = {"end_time",        "outputs",   "checkpoint",
+                                                    "stability_check", "particles", "energy"};
   for (const auto& kv : root) {
     const auto key = kv.first.as<std::string>();
     if (!not_numbers.contains(key))
@@ -597,11 +597,10 @@ void fill_fingerprint(const YAML::Node& root, Scene& s) {
   }
   std::uint64_t h = fnv1a("particles");
   for (const ParticleSpec& p : s.particles)
-    h = fnv1a(fmt::format("{:a},{:a},{:a};{:a},{:a},{:a};{:a};{};{:a},{:a},{:a}\n",
-                          p.position.x(), p.position.y(), p.position.z(), p.velocity.x(),
-                          p.velocity.y(), p.velocity.z(), p.radius, p.material,
-                          p.angular_velocity.x(), p.angular_velocity.y(),
-                          p.angular_velocity.z()),
+    h = fnv1a(fmt::format("{:a},{:a},{:a};{:a},{:a},{:a};{:a};{};{:a},{:a},{:a}\n", p.position.x(),
+                          p.position.y(), p.position.z(), p.velocity.x(), p.velocity.y(),
+                          p.velocity.z(), p.radius, p.material, p.angular_velocity.x(),
+                          p.angular_velocity.y(), p.angular_velocity.z()),
               h);
   s.fingerprint.emplace_back("particles", h);
   std::sort(s.fingerprint.begin(), s.fingerprint.end());
@@ -611,7 +610,8 @@ Scene read_scene(const YamlReader& r, const YAML::Node& root) {
   r.allow_keys(root, "",
                {"gravity", "materials", "contact", "walls", "particles", "gas", "integrator",
                 "time_step", "end_time", "outputs", "checkpoint", "neighbor_search", "threads",
-                "allow_initial_overlap", "allow_initial_wall_overlap", "stability_check"});
+                "allow_initial_overlap", "allow_initial_wall_overlap", "stability_check",
+                "energy"});
   Scene s;
   s.source = r.file();
   if (root["gravity"])
@@ -652,6 +652,16 @@ Scene read_scene(const YamlReader& r, const YAML::Node& root) {
     if (!a.IsScalar() || (a.Scalar() != "true" && a.Scalar() != "false"))
       r.fail("allow_initial_overlap", "must be true or false", a);
     s.allow_initial_overlap = a.Scalar() == "true";
+  }
+  if (const YAML::Node e = root["energy"]) {
+    if (!e.IsScalar() || (e.Scalar() != "true" && e.Scalar() != "false"))
+      r.fail("energy", "must be true or false", e);
+    s.energy = e.Scalar() == "true";
+    if (s.energy && s.gas)
+      r.fail("energy",
+             "the energy balance does not include the work of a gas; remove `gas` or "
+             "`energy`",
+             e);
   }
   const YAML::Node integ = r.child(root, "", "integrator");
   const std::string name = r.text(integ, "integrator");

@@ -173,6 +173,10 @@ struct Scene {
   // Particles may start overlapping walls or each other: set-ups that start compressed (MFIX
   // DEM03). Otherwise an initial overlap is refused (scene/start_checks.hpp).
   bool allow_initial_overlap = false;
+  // Keep the run's energy balance (simulation/engine.hpp, EnergyBalance; doc/physics.md section
+  // 11): the contacts sum their energies at each evaluation, in loops of their own, and `vdem
+  // run` reports it. Off, a run pays nothing for it.
+  bool energy = false;
   // Before a run: the step against the stiffest contact's stability limit, and the distance a
   // particle can travel in a step. Refuse (an input error), warn, or skip.
   enum class StabilityPolicy { Refuse, Warn, Off } stability_check = StabilityPolicy::Refuse;

@@ -50,6 +50,29 @@ struct EngineState {
   std::vector<HistoryTable> contact_history; // none for a model without history
 };
 
+// A run's energy balance (doc/physics.md section 11), kept when the scene asks (`energy: true`,
+// ForceField::enable_energy_accounting before the engine is built): the mechanical energy at the
+// current state and what the contacts dissipated since the start, by part. Without an integrator
+// error, mechanical + dissipated = initial.
+struct EnergyBalance {
+  double kinetic_translational = 0.0; // J, sum m v^2 / 2
+  double kinetic_rotational = 0.0;    // J, sum I w^2 / 2
+  double potential = 0.0;             // J, -sum m g . x: zero with the centres at the origin
+  double stored = 0.0;                // J, the contacts' springs: normal, tangential, rolling
+  double normal = 0.0;                // J dissipated: the normal dashpots (and clamped releases)
+  double tangential = 0.0;            // the tangential dashpots
+  double sliding = 0.0;               // Coulomb slip (and springs lost as contacts ended)
+  double rolling = 0.0;               // rolling dashpots, plastic rolling, constant torques
+  double stiffness = 0.0; // the work of stiffnesses that follow the overlap (Mindlin, Hertz k_r)
+  double initial = 0.0;   // J, the mechanical energy when accounting began
+  double mechanical() const {
+    return kinetic_translational + kinetic_rotational + potential + stored;
+  }
+  double dissipated() const { return normal + tangential + sliding + rolling + stiffness; }
+  // mechanical + dissipated - initial, J: the integrator's error in the balance.
+  double error() const { return mechanical() + dissipated() - initial; }
+};
+
 template <class Integrator> class Engine {
 public:
   using integrator_type = Integrator;
@@ -62,7 +85,11 @@ public:
       const double v_max = limits_.max_travel_per_step * p_.radius[i] / dt_;
       max_speed2_.push_back(v_max * v_max);
     }
+    if (gas_ && forces_->energy_accounting())
+      throw std::invalid_argument("energy accounting does not include a gas's work");
     evaluate();
+    if (forces_->energy_accounting())
+      start_energy_accounting();
   }
 
   // Advances to t_end (or until observer(*this) returns false after a step): stops at the first
@@ -73,7 +100,7 @@ public:
     const long last = steps_to_reach(t0_, t_end, dt_);
     // A scene without pair contacts with a staged integrator takes each step particle by
     // particle (fused_step); decided once per run.
-    const bool fused = Integrator::staged && forces_->per_particle() && !p_.rotates();
+    const bool fused = Integrator::staged && forces_->per_particle() && !p_.rotates() && !energy_;
     while (steps_ < last) {
       advance(fused);
       if (!observer(static_cast<const Engine&>(*this)))
@@ -123,6 +150,27 @@ public:
     forces_->restore_history(s.contact_history, p_);
     steps_ = s.steps;
     evaluations_ = s.evaluations;
+    // The balance is not part of the state: the contacts' energies at the restored state would
+    // need an evaluation, which would advance the history. A resumed run keeps none.
+    energy_ = false;
+  }
+
+  // The mechanical energy by part where the balance began, if the run keeps one.
+  std::optional<EnergyBalance> energy_at_start() const {
+    return energy_ ? std::optional<EnergyBalance>(start_) : std::nullopt;
+  }
+  // The energy balance at the current state, if the run keeps one.
+  std::optional<EnergyBalance> energy() const {
+    if (!energy_)
+      return std::nullopt;
+    EnergyBalance b = ledger_;
+    mechanical_energy(b);
+    // What the bodies fed the history springs, less what the springs hold more than at the
+    // start (a contact that ended holds nothing: its spring's energy counts here).
+    const ContactEnergy& c = forces_->contact_energy();
+    b.sliding -= c.stored_tangential - tangential_at_start_;
+    b.rolling += rolling_fed_ - (c.stored_rolling - rolling_at_start_);
+    return b;
   }
 
   double kinetic_energy() const {
@@ -164,6 +212,49 @@ private:
       gas_->add_to(p_, threads_);
   }
 
+  // The balance starts at the state of the last evaluation (the initial one): its stored energy
+  // and powers are those of this state, the history springs' losses count from here.
+  void start_energy_accounting() {
+    energy_ = true;
+    const ContactEnergy& c = forces_->contact_energy();
+    previous_ = before_previous_ = c; // Adams-Bashforth's first step: a(n-1) = a(n)
+    tangential_at_start_ = c.stored_tangential;
+    rolling_at_start_ = c.stored_rolling;
+    rolling_fed_ = 0.0;
+    ledger_ = {};
+    mechanical_energy(ledger_);
+    ledger_.initial = ledger_.mechanical();
+    start_ = ledger_;
+  }
+  void mechanical_energy(EnergyBalance& b) const {
+    b.kinetic_translational = b.kinetic_rotational = b.potential = 0.0;
+    const Vec3 g = forces_->gravity();
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+      b.kinetic_translational += 0.5 * p_.mass[i] * p_.velocity[i].squaredNorm();
+      b.potential -= p_.mass[i] * g.dot(p_.position[i]);
+      if (p_.rotates())
+        b.kinetic_rotational += 0.5 * p_.angular_velocity[i].squaredNorm() / p_.inv_inertia[i];
+    }
+    b.stored = forces_->contact_energy().stored;
+  }
+  // After a step: the dissipation powers integrated over it with the weights the scheme gives
+  // the rates (Integrator::kRateWeights: of this step's end, its start, the step before).
+  [[gnu::noinline]] void account_step() {
+    const ContactEnergy& now = forces_->contact_energy();
+    constexpr const double* w = Integrator::kRateWeights;
+    const auto integrate = [&](double ContactEnergy::*part) {
+      return dt_ * (w[0] * now.*part + w[1] * previous_.*part + w[2] * before_previous_.*part);
+    };
+    ledger_.normal += integrate(&ContactEnergy::normal);
+    ledger_.tangential += integrate(&ContactEnergy::tangential);
+    ledger_.rolling += integrate(&ContactEnergy::rolling);
+    ledger_.stiffness += integrate(&ContactEnergy::stiffness);
+    ledger_.sliding += integrate(&ContactEnergy::sliding);
+    rolling_fed_ += integrate(&ContactEnergy::rolling_slip);
+    before_previous_ = previous_;
+    previous_ = now;
+  }
+
   // One step, fused or staged, and its health checks. Always inlined: left to GCC, the loop
   // with an observer that reads a flag (vdem run's signal check) took DEM02's steps 1.4-1.7x as
   // long as the plain loop in one build, 1.06-1.09x with it (BM_Dem02StepSignalChecked).
@@ -178,6 +269,8 @@ private:
     }
     integrator_.step(p_, dt_, threads_, System{this});
     ++steps_;
+    if (energy_) [[unlikely]]
+      account_step();
     check_health();
   }
 
@@ -312,6 +405,13 @@ private:
   EngineLimits limits_;
   int threads_;                    // of every particle loop of this run
   std::vector<double> max_speed2_; // (max_travel_per_step r / dt)^2 per particle, (m/s)^2
+  // Energy accounting (energy()): off unless the force field keeps the contacts' energies.
+  bool energy_ = false;
+  EnergyBalance ledger_; // the power parts integrated so far, the initial energy
+  EnergyBalance start_;  // the mechanical energy where the balance began
+  ContactEnergy previous_, before_previous_; // the contacts' powers one and two evaluations back
+  double tangential_at_start_ = 0.0, rolling_at_start_ = 0.0; // the history springs' energies
+  double rolling_fed_ = 0.0; // J, the power fed to the rolling springs, integrated
 };
 
 } // namespace vdem

@@ -72,6 +72,12 @@ Simulation compose(const Scene& scene) {
   Particles particles = make_particles(scene);
   const double dt = resolve_time_step(scene);
   std::unique_ptr<ForceField> forces = make_force_field(scene, dt);
+  if (scene.energy) {
+    if (scene.gas)
+      throw InputError(scene.source, "energy",
+                       "the energy balance does not include the work of a gas");
+    forces->enable_energy_accounting();
+  }
   if (forces->has_history() && scene.integrator == IntegratorKind::EventRk4)
     throw InputError(scene.source, "integrator",
                      "event_rk4 cannot yet carry contact history across its substeps; choose "

@@ -106,6 +106,20 @@ struct Table {
   std::vector<std::vector<double>> rows;
 };
 
+// The columns of a table that compares quantities one per row: a quantity id (each case's
+// README lists its ids), its simulated and reference values, and their difference.
+inline std::vector<std::string> comparison_columns() {
+  return {"quantity", "simulated", "reference", "difference"};
+}
+
+// Appends rows to such a table: rows(id, simulated, reference).
+struct ComparisonRows {
+  Table& table;
+  void operator()(double id, double simulated, double reference) const {
+    table.rows.push_back({id, simulated, reference, simulated - reference});
+  }
+};
+
 struct RunStats {
   double dt = 0;           // s
   long steps = 0;          // time steps taken

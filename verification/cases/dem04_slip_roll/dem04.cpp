@@ -5,6 +5,7 @@
 #include "analytic/slip_roll.hpp"
 #include "harness/case_config.hpp"
 #include "harness/mfix_table.hpp"
+#include "harness/timed_run.hpp"
 #include "io/scene_yaml.hpp"
 #include "scene/properties.hpp"
 #include "simulation/simulation.hpp"
@@ -13,7 +14,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -294,19 +294,7 @@ private:
       return true;
     };
 
-    Simulation sim = compose(s);
-    const auto start = std::chrono::steady_clock::now();
-    std::visit(
-        [&](auto& engine) {
-          engine.run(s.end_time, observe);
-          result.stats.dt = engine.dt();
-          result.stats.steps = engine.steps();
-          result.stats.integrator = engine.integrator_name();
-          result.stats.force_evaluations = engine.force_evaluations();
-        },
-        sim);
-    result.stats.wall_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    run_timed(s, result.stats, [&](auto& engine) { engine.run(s.end_time, observe); });
     if (!checks)
       return result;
 

@@ -5,13 +5,14 @@
 // the contact's lever l = r - delta/2), within the springs' transients derived in README.md.
 #include "analytic/slip_roll.hpp"
 #include "harness/case_config.hpp"
+#include "harness/geometry.hpp"
+#include "harness/timed_run.hpp"
 #include "io/scene_yaml.hpp"
 #include "simulation/simulation.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -33,11 +34,6 @@ enum Row {
   kLateSpin,       // at rest: largest |w| over the last 20 %, rad/s (reference: M dt / I)
   kSpinReversals,  // at rest: sign changes of the spin along the rolling axis
 };
-
-Vec3 tangent_to(const Vec3& n) {
-  const Vec3 e = std::abs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
-  return n.cross(e).normalized();
-}
 
 struct Setup {
   Motion motion = Motion::Spin;
@@ -222,13 +218,9 @@ private:
   static PointResult execute(const Point& point, const Setup& u) {
     PointResult result;
     result.point = point;
-    result.table.columns = {"quantity", "simulated", "reference", "difference"};
-    const auto row = [&](Row id, double sim, double ref) {
-      result.table.rows.push_back({double(id), sim, ref, sim - ref});
-    };
+    result.table.columns = comparison_columns();
+    const ComparisonRows row{result.table};
     const Scene& s = u.scene;
-    Simulation sim = compose(s);
-    const auto start = std::chrono::steady_clock::now();
     double worst = 0.0, moved = 0.0, late_spin = 0.0, last_w = 0.0;
     int reversals = 0;
     long samples = 0;
@@ -236,43 +228,37 @@ private:
     // residual's.
     double st = 0, sy = 0, stt = 0, sty = 0;
     const Vec3 x0 = s.particles[0].position;
-    std::visit(
-        [&](auto& engine) {
-          engine.run(s.end_time, [&](const auto& e) {
-            const Particles& p = e.particles();
-            const double t = e.time();
-            const double w = p.angular_velocity[0].dot(u.axis);
-            ++samples;
-            double y = 0.0, expected = 0.0;
-            if (u.motion == Motion::Spin) {
-              y = w;
-              expected = u.w0 + u.rate * t;
-            } else if (u.motion != Motion::Rest) {
-              y = p.velocity[0].dot(u.down);
-              expected = u.u0 + u.rate * t;
-            } else {
-              moved = std::max(moved, (p.position[0] - x0).norm());
-              reversals += (w > 0.0) != (last_w > 0.0);
-              last_w = w;
-              if (t > 0.8 * s.end_time)
-                late_spin = std::max(late_spin, std::abs(w));
-              return true;
-            }
-            worst = std::max(worst, std::abs(y - expected));
-            // The residual's slope, about the middle of the run (no cancellation).
-            const double tc = t - 0.5 * s.end_time, res = y - expected;
-            st += tc;
-            sy += res;
-            stt += tc * tc;
-            sty += tc * res;
-            return true;
-          });
-          result.stats = {engine.dt(), engine.steps(), 0.0, engine.integrator_name(),
-                          engine.force_evaluations()};
-        },
-        sim);
-    result.stats.wall_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    run_timed(s, result.stats, [&](auto& engine) {
+      engine.run(s.end_time, [&](const auto& e) {
+        const Particles& p = e.particles();
+        const double t = e.time();
+        const double w = p.angular_velocity[0].dot(u.axis);
+        ++samples;
+        double y = 0.0, expected = 0.0;
+        if (u.motion == Motion::Spin) {
+          y = w;
+          expected = u.w0 + u.rate * t;
+        } else if (u.motion != Motion::Rest) {
+          y = p.velocity[0].dot(u.down);
+          expected = u.u0 + u.rate * t;
+        } else {
+          moved = std::max(moved, (p.position[0] - x0).norm());
+          reversals += (w > 0.0) != (last_w > 0.0);
+          last_w = w;
+          if (t > 0.8 * s.end_time)
+            late_spin = std::max(late_spin, std::abs(w));
+          return true;
+        }
+        worst = std::max(worst, std::abs(y - expected));
+        // The residual's slope, about the middle of the run (no cancellation).
+        const double tc = t - 0.5 * s.end_time, res = y - expected;
+        st += tc;
+        sy += res;
+        stt += tc * tc;
+        sty += tc * res;
+        return true;
+      });
+    });
     result.checks.push_back(
         is_true("every step observed", samples == result.stats.steps, "the run's observer"));
 

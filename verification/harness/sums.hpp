@@ -28,4 +28,15 @@ inline double kinetic_energy(const Particles& p) {
   return sum;
 }
 
+// Total rotational kinetic energy of solid spheres, sum of (2/5) m r^2 |w|^2 / 2 (J); 0 for
+// particles that do not rotate.
+inline double rotational_energy(const Particles& p) {
+  double e = 0;
+  if (!p.rotates())
+    return e;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    e += 0.5 * 0.4 * p.mass[i] * p.radius[i] * p.radius[i] * p.angular_velocity[i].squaredNorm();
+  return e;
+}
+
 } // namespace vdem::verification

@@ -11,15 +11,13 @@
 #include "contact/tangential.hpp"
 #include "harness/case_config.hpp"
 #include "harness/mfix_table.hpp"
-#include "harness/sums.hpp" // kinetic_energy
 #include "io/scene_yaml.hpp"
+#include "oblique/oblique_runs.hpp"
 #include "simulation/simulation.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <array>
-#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -28,16 +26,7 @@ namespace vdem::verification {
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
-
-// The observables of one impact, in the contact's frame: n from the partner to sphere 1, t along
-// the incident tangential velocity, spins along n x t (analytic/oblique_impact.hpp).
-struct Observed {
-  double v_n = 0, v_t = 0, w1 = 0;
-  double centre_angle = 0, contact_point_angle = 0; // deg
-  double energy_in = 0, energy_out = 0;             // J
-  bool separated = false;
-};
+using oblique::kDeg;
 
 // Quantity ids of a point's table (README.md lists them).
 enum Row {
@@ -59,30 +48,15 @@ struct Setup {
   double theta = 0;  // rad
   double speed = 0;  // of sphere 1 relative to its partner, m/s
   double radius = 0; // m
-  Vec3 n, t, axis;   // the wall's normal, the tangent, n x t
-  Scene scene;
-  analytic::ObliqueContact contact;
-  analytic::Sphere a, b;
-  analytic::Incidence in;
+  // The sphere on the wall (oblique_runs.hpp): n the wall's normal, t along the incident
+  // tangential velocity, spins along n x t.
+  oblique::Impact impact;
   double reference_steps = 0;
   std::optional<double> mfix_angle;       // deg
   std::optional<double> experiment_angle; // deg, interpolated
   double tol_reference = 0, tol_angle = 0, tol_spin = 0, tol_ratio = 0, tol_normal = 0,
          tol_rigid = 0, tol_energy = 0;
 };
-
-// A unit vector normal to n.
-Vec3 tangent_to(const Vec3& n) {
-  const Vec3 e = std::abs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
-  return n.cross(e).normalized();
-}
-
-double rotational_energy(const Particles& p) {
-  double e = 0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    e += 0.5 * 0.4 * p.mass[i] * p.radius[i] * p.radius[i] * p.angular_velocity[i].squaredNorm();
-  return e;
-}
 
 class Dem05 final : public ConfiguredCase {
 public:
@@ -94,35 +68,13 @@ public:
 
   StudyRun study_run(const Point& point, const std::string& v, const std::string& integrator,
                      double fraction) const override {
-    const auto kind = integrator_from_string(integrator);
-    if (!kind)
-      throw std::invalid_argument("unknown integrator '" + integrator + "'");
-    // Where in a step the sphere touches and leaves the wall decides much of a classic scheme's
-    // error (the force's slope jumps there), so one run's error swings by 100x between
-    // neighbouring steps. Each step is run with the first touch at 4 phases of the step; the
-    // errors are the worst over them (the envelope the order is fitted to).
-    StudyRun out{integrator, fraction, 0.0, 0, 0, 0.0, 0.0, 0.0};
-    constexpr int kPhases = 4;
-    for (int k = 0; k < kPhases; ++k) {
-      const PointResult r = prepare_with(point, v, *kind, fraction, double(k) / kPhases)();
-      out.dt = r.stats.dt;
-      out.steps += r.stats.steps;
-      out.force_evaluations += r.stats.force_evaluations;
-      out.wall_seconds += r.stats.wall_seconds;
-      // Errors of v_n', v_t' and r w' against the fine integration, in units of the speed
-      // (the table's rows 9-11, which only a study fills).
-      double sum2 = 0;
-      int count = 0;
-      for (const auto& row : r.table.rows)
-        if (row[0] >= double(kStudyNormal)) {
-          const double e = std::abs(row[1] - row[2]);
-          out.max_error = std::max(out.max_error, e);
-          sum2 += e * e;
-          ++count;
-        }
-      out.rms_error = std::max(out.rms_error, count ? std::sqrt(sum2 / count) : 0.0);
-    }
-    return out;
+    // The worst over 4 phases of the first touch (oblique_runs.hpp) of the errors of v_n', v_t'
+    // and r w' against the fine integration, in units of the speed (the table's rows 9-11,
+    // which only a study fills).
+    return oblique::phase_envelope(integrator, fraction, double(kStudyNormal),
+                                   [&](IntegratorKind kind, double phase) {
+                                     return prepare_with(point, v, kind, fraction, phase)();
+                                   });
   }
 
 private:
@@ -152,10 +104,8 @@ private:
     u.speed = c_.positive(v, "sphere.speed");
     const double wall_youngs = c_.positive(v, "wall.youngs_modulus");
     const double wall_poisson = c_.number(v, "wall.poisson_ratio");
-    const std::vector<double> normal = c_.numbers(v, "normal");
-    if (normal.size() != 3 || !(Vec3(normal[0], normal[1], normal[2]).norm() > 0.0) ||
-        !std::isfinite(Vec3(normal[0], normal[1], normal[2]).norm()))
-      throw InputError(c_.file(), "settings.normal", "must be a finite nonzero vector [x, y, z]");
+    oblique::Impact& im = u.impact;
+    im.n = oblique::read_normal(c_, v);
     const double mu = c_.positive(v, "friction");
     const double k_n = c_.positive(v, "lsd.k_n"), k_t = c_.positive(v, "lsd.k_t");
     // The step: a study's fraction of the contact time, MFIX's rule (its particle-particle
@@ -182,42 +132,27 @@ private:
     u.tol_energy = c_.tolerance(v, "energy_relative");
     read_published(v, u, theta_deg);
 
-    Scene s;
+    Scene& s = im.scene;
     s.source = c_.file();
     s.materials = {{"alumina", density, youngs, poisson, std::nullopt, std::nullopt}};
-    s.contact.law = u.hertz ? NormalLaw::Hertz : NormalLaw::LinearSpringDashpot;
-    s.contact.e_n = s.contact.e_n_wall = 1.0; // MFIX: no damping
-    s.contact.end_of_contact = EndOfContact::Pull;
-    s.contact.wall_youngs_modulus = wall_youngs;
-    s.contact.wall_poisson_ratio = wall_poisson;
-    TangentialSpec& ts = s.contact.tangential;
-    ts.law = u.hertz ? TangentialLaw::Mindlin : TangentialLaw::Linear;
-    ts.friction = mu;
-    if (!u.hertz) {
-      s.contact.k_n = s.contact.k_n_wall = k_n;
-      ts.k_t = k_t;
-    }
-    s.threads = 1;
-    s.integrator = integrator;
-
-    Scene one = s; // the mass as the framework computes it
-    one.particles = {{Vec3::Zero(), Vec3::Zero(), u.radius, 0}};
-    const double mass = make_particles(one).mass[0];
-    u.a = {mass, u.radius};
-    u.b = analytic::wall();
-    const double m_eff = analytic::effective_mass(u.a, u.b);
-    const double r_eff = analytic::effective_radius(u.a, u.b);
+    oblique::sphere_on_plane(im, u.radius);
+    const double mass = im.a.mass;
+    const double m_eff = analytic::effective_mass(im.a, im.b);
+    const double r_eff = analytic::effective_radius(im.a, im.b);
     const double e_star = effective_modulus(youngs, poisson, wall_youngs, wall_poisson);
     const double g_star = effective_shear_modulus(youngs, poisson, wall_youngs, wall_poisson);
-    u.contact.hertz = u.hertz;
-    u.contact.k_n = k_n;
-    u.contact.k_t = k_t;
-    u.contact.e_star = e_star;
-    u.contact.g_star = g_star;
-    u.contact.e_n = 1.0;
-    u.contact.mu = mu;
-    u.contact.end = EndOfContact::Pull;
-    u.in = {u.speed * std::cos(u.theta), u.speed * std::sin(u.theta), 0.0, 0.0};
+    im.contact.hertz = u.hertz;
+    im.contact.k_n = k_n;
+    im.contact.k_t = k_t;
+    im.contact.e_star = e_star;
+    im.contact.g_star = g_star;
+    im.contact.e_n = 1.0; // MFIX: no damping
+    im.contact.mu = mu;
+    im.contact.end = EndOfContact::Pull;
+    oblique::set_contact(s, im.contact);
+    s.contact.wall_youngs_modulus = wall_youngs;
+    s.contact.wall_poisson_ratio = wall_poisson;
+    s.integrator = integrator;
 
     // The step: the contact time at the full speed (head on, the shortest), over steps.
     const double tc = u.hertz ? analytic::hertz_impact(u.speed, m_eff, r_eff, e_star).contact_time
@@ -232,20 +167,9 @@ private:
                   : u.hertz  ? TimeStepSpec{TimeStepSpec::Kind::Value, tc_pair / 50.0}
                              : TimeStepSpec{TimeStepSpec::Kind::MfixRule, 0.0};
 
-    u.n = Vec3(normal[0], normal[1], normal[2]).normalized();
-    u.t = tangent_to(u.n);
-    u.axis = u.n.cross(u.t);
     const double shift = phase > 0.0 ? phase * u.speed * std::cos(u.theta) * tc / steps : 0.0;
-    const double gap = 0.01 * u.radius + shift;
-    const Vec3 vel = u.speed * (std::sin(u.theta) * u.t - std::cos(u.theta) * u.n);
-    s.walls = {{Vec3::Zero(), u.n, "wall"}};
-    s.particles = {{(u.radius + gap) * u.n, vel, u.radius, 0}};
-    // Approach, the contact (Hertz lasts longer at the smaller normal speed, as v_n^(-1/5)),
-    // and as long again apart.
-    const double v_n = u.speed * std::cos(u.theta);
-    s.end_time = 2.0 * gap / v_n + 3.0 * tc * std::pow(u.speed / v_n, 0.2);
+    oblique::place_on_plane(im, u.speed, u.theta, 0.01 * u.radius + shift, tc);
     validate_scene(s);
-    u.scene = std::move(s);
     const bool study = fraction.has_value();
     return [this, point, u, study] { return execute(point, u, study); };
   }
@@ -275,73 +199,37 @@ private:
       }
   }
 
-  Observed simulate(const Setup& u, PointResult& result) const {
-    Observed o;
-    const Scene& s = u.scene;
-    Simulation sim = compose(s);
-    const auto start = std::chrono::steady_clock::now();
-    std::visit(
-        [&](auto& engine) {
-          const Particles& p0 = engine.particles();
-          o.energy_in = kinetic_energy(p0) + rotational_energy(p0);
-          engine.run(s.end_time);
-          const Particles& p = engine.particles();
-          const Vec3 rel = p.velocity[0];
-          o.v_n = rel.dot(u.n);
-          o.v_t = rel.dot(u.t);
-          o.w1 = p.angular_velocity[0].dot(u.axis);
-          o.energy_out = kinetic_energy(p) + rotational_energy(p);
-          const double gap = p.position[0].dot(u.n) - u.radius;
-          o.separated = gap > 0.0 && o.v_n > 0.0;
-          result.stats = {engine.dt(), engine.steps(), 0.0, engine.integrator_name(),
-                          engine.force_evaluations()};
-        },
-        sim);
-    result.stats.wall_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const double slip = o.v_t - u.radius * o.w1;
-    o.centre_angle = std::atan2(o.v_t, o.v_n) / kDeg;
-    o.contact_point_angle = std::atan2(slip, o.v_n) / kDeg;
-    return o;
-  }
-
   PointResult execute(const Point& point, const Setup& u, bool study) const {
     PointResult result;
     result.point = point;
-    result.table.columns = {"quantity", "simulated", "reference", "difference"};
-    const Observed o = simulate(u, result);
-    const auto row = [&](Row id, double sim, double ref) {
-      result.table.rows.push_back({double(id), sim, ref, sim - ref});
-    };
+    result.table.columns = comparison_columns();
+    const oblique::Impact& im = u.impact;
+    const oblique::Observed o = oblique::simulate(im, result.stats);
+    const double centre_angle = std::atan2(o.v_t, o.v_n) / kDeg;
+    const double contact_point_angle = std::atan2(o.slip, o.v_n) / kDeg;
+    const ComparisonRows row{result.table};
     result.checks.push_back(is_true("the impact has ended: apart and separating", o.separated,
                                     "the run lasts the approach, 3 contact times and more"));
 
     // The reference: the fine integration at N and 2N steps per scale, its change bounding its
     // own error.
-    const auto coarse =
-        analytic::integrate_oblique_impact(u.contact, u.a, u.b, u.in, u.reference_steps);
-    const auto ref =
-        analytic::integrate_oblique_impact(u.contact, u.a, u.b, u.in, 2.0 * u.reference_steps);
+    const oblique::References refs = oblique::integrate_references(im, u.reference_steps);
+    const auto& ref = refs.fine;
     const double v = u.speed, r = u.radius;
-    const double change =
-        std::max({std::abs(coarse.v_n - ref.v_n) / v, std::abs(coarse.v_t - ref.v_t) / v,
-                  std::abs(r * (coarse.w1 - ref.w1)) / v});
-    result.checks.push_back(
-        at_most("fine integration: change of v_n', v_t', r w' (/ v) from N to 2N steps", change,
-                u.tol_reference, "its own error, far below the limits (README)"));
+    result.checks.push_back(oblique::reference_change_over_speed(refs, v, r, u.tol_reference));
 
     const double ref_centre = ref.centre_angle / kDeg, ref_contact = ref.contact_point_angle / kDeg;
-    row(kCentreAngle, o.centre_angle, ref_centre);
-    row(kContactAngle, o.contact_point_angle, ref_contact);
+    row(kCentreAngle, centre_angle, ref_centre);
+    row(kContactAngle, contact_point_angle, ref_contact);
     row(kSpin, r * o.w1 / v, r * ref.w1 / v);
-    const bool has_vt = u.in.v_t > 0.0;
+    const bool has_vt = im.in.v_t > 0.0;
     if (has_vt)
-      row(kTangentialRatio, o.v_t / u.in.v_t, ref.v_t / u.in.v_t);
-    row(kNormalRatio, o.v_n / u.in.v_n, ref.v_n / u.in.v_n);
+      row(kTangentialRatio, o.v_t / im.in.v_t, ref.v_t / im.in.v_t);
+    row(kNormalRatio, o.v_n / im.in.v_n, ref.v_n / im.in.v_n);
     if (u.mfix_angle)
-      row(kMfixCentreAngle, o.centre_angle, *u.mfix_angle);
+      row(kMfixCentreAngle, centre_angle, *u.mfix_angle);
     if (u.experiment_angle)
-      row(kExperimentAngle, o.centre_angle, *u.experiment_angle);
+      row(kExperimentAngle, centre_angle, *u.experiment_angle);
 
     if (study) { // the study's error rows only; no verdicts
       row(kStudyNormal, o.v_n / v, ref.v_n / v);
@@ -351,19 +239,19 @@ private:
     }
 
     result.checks.push_back(within("rebound angle of the centre (deg) vs the fine integration",
-                                   o.centre_angle, ref_centre, u.tol_angle, "row 1"));
+                                   centre_angle, ref_centre, u.tol_angle, "row 1"));
     result.checks.push_back(within("rebound angle of the contact point (deg) vs the integration",
-                                   o.contact_point_angle, ref_contact, u.tol_angle, "row 2"));
+                                   contact_point_angle, ref_contact, u.tol_angle, "row 2"));
     result.checks.push_back(within("spin r w' / v vs the fine integration", r * o.w1 / v,
                                    r * ref.w1 / v, u.tol_spin, "row 3"));
     if (has_vt)
       result.checks.push_back(within("tangential restitution v_t' / v_t vs the fine integration",
-                                     o.v_t / u.in.v_t, ref.v_t / u.in.v_t, u.tol_ratio, "row 4"));
+                                     o.v_t / im.in.v_t, ref.v_t / im.in.v_t, u.tol_ratio, "row 4"));
     else // head on: no tangential force may arise
       result.checks.push_back(at_most("head on: |v_t'| / v", std::abs(o.v_t) / v, u.tol_ratio,
                                       "row 4: no friction without slip"));
     result.checks.push_back(within("normal restitution v_n' / v_n vs the fine integration (e = 1)",
-                                   o.v_n / u.in.v_n, ref.v_n / u.in.v_n, u.tol_normal, "row 5"));
+                                   o.v_n / im.in.v_n, ref.v_n / im.in.v_n, u.tol_normal, "row 5"));
     // Mindlin's stiffness on the whole displacement gains energy while loading (doc/physics.md
     // section 10), so the loss is compared with the integration's, not with zero.
     result.checks.push_back(within(
@@ -372,10 +260,10 @@ private:
 
     // Sliding throughout: rigid-body theory is exact for v_t' (the bound's impulse is the whole
     // normal impulse, doc/physics.md section 10), and bounds the spin (the lever is r - delta/2).
-    const auto rigid = analytic::rigid_oblique_impact(u.a, u.b, u.in, u.contact.mu, 1.0);
+    const auto rigid = analytic::rigid_oblique_impact(im.a, im.b, im.in, im.contact.mu, 1.0);
     if (rigid.slides_throughout) {
       // The normal impulse is the simulated one: m* (v_n + v_n').
-      const double vt_rigid = u.in.v_t - u.contact.mu * (u.in.v_n + o.v_n);
+      const double vt_rigid = im.in.v_t - im.contact.mu * (im.in.v_n + o.v_n);
       result.table.rows.push_back(
           {double(kRigidTangential), o.v_t / v, vt_rigid / v, (o.v_t - vt_rigid) / v});
       result.checks.push_back(within("sliding throughout: v_t' / v vs rigid-body theory", o.v_t / v,

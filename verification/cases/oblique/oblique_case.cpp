@@ -14,24 +14,26 @@
 #include "contact/hertz.hpp"
 #include "contact/tangential.hpp"
 #include "harness/case_config.hpp"
-#include "harness/sums.hpp" // kinetic_energy
+#include "harness/geometry.hpp"
 #include "io/scene_yaml.hpp"
+#include "oblique/oblique_runs.hpp"
 #include "simulation/simulation.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <optional>
 
 namespace vdem::verification {
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+using oblique::Impact;
+using oblique::kDeg;
+using oblique::Observed;
+using oblique::Partner;
 
 // Quantity ids of a point's table (each case's README lists them).
 enum Row {
@@ -60,31 +62,9 @@ enum Row {
   kStudySpin,       // r1 w1' / v_n
 };
 
-enum class Partner { RigidPlane, Sphere };
-
 // A body's material as the case's settings give it.
 struct MaterialValues {
   double density = 0, youngs = 0, poisson = 0;
-};
-
-// One impact ready to run: the framework's scene and the fine integration's description of it.
-struct Impact {
-  Partner partner = Partner::RigidPlane;
-  Scene scene;
-  Vec3 n, t, axis; // the contact's normal (partner to sphere 1), tangent, n x t
-  analytic::ObliqueContact contact;
-  analytic::Sphere a, b;
-  analytic::Incidence in;
-  double r1 = 0, r2 = 0; // m (r2 infinite for the plane)
-};
-
-// What a run of the framework gives, in the contact's frame.
-struct Observed {
-  double v_n = 0, v_t = 0, w1 = 0, w2 = 0, slip = 0; // after; slip with the full radii
-  double energy_in = 0, energy_out = 0;
-  double max_normal = 0, max_tangential = 0; // of the contact force on sphere 1, N
-  double spin_change = 0;                    // max over the spheres |w' - w0|, rad/s
-  bool separated = false;
 };
 
 struct Setup {
@@ -99,19 +79,6 @@ struct Setup {
          tol_no_friction = 0, tol_wall_psi = 0, tol_wall_omega = 0;
 };
 
-// A unit vector normal to n.
-Vec3 tangent_to(const Vec3& n) {
-  const Vec3 e = std::abs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
-  return n.cross(e).normalized();
-}
-
-double rotational_energy(const Particles& p) {
-  double e = 0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    e += 0.5 * 0.4 * p.mass[i] * p.radius[i] * p.radius[i] * p.angular_velocity[i].squaredNorm();
-  return e;
-}
-
 class Oblique final : public ConfiguredCase {
 public:
   using ConfiguredCase::ConfiguredCase;
@@ -123,32 +90,11 @@ public:
 
   StudyRun study_run(const Point& point, const std::string& v, const std::string& integrator,
                      double fraction) const override {
-    const auto kind = integrator_from_string(integrator);
-    if (!kind)
-      throw std::invalid_argument("unknown integrator '" + integrator + "'");
-    // Where in a step the first touch falls changes a classic scheme's error by much (DEM05's
-    // study): each step is run at 4 phases of the first touch, the errors are the worst of them.
-    StudyRun out{integrator, fraction, 0.0, 0, 0, 0.0, 0.0, 0.0};
-    constexpr int kPhases = 4;
-    for (int k = 0; k < kPhases; ++k) {
-      const Setup u = setup(point, v, *kind, fraction, double(k) / kPhases);
-      const PointResult r = execute(point, u, true);
-      out.dt = r.stats.dt;
-      out.steps += r.stats.steps;
-      out.force_evaluations += r.stats.force_evaluations;
-      out.wall_seconds += r.stats.wall_seconds;
-      double sum2 = 0;
-      int count = 0;
-      for (const auto& row : r.table.rows)
-        if (row[0] >= double(kStudyNormal)) {
-          const double e = std::abs(row[1] - row[2]);
-          out.max_error = std::max(out.max_error, e);
-          sum2 += e * e;
-          ++count;
-        }
-      out.rms_error = std::max(out.rms_error, count ? std::sqrt(sum2 / count) : 0.0);
-    }
-    return out;
+    // The worst over 4 phases of the first touch (oblique_runs.hpp) of the study's error rows.
+    return oblique::phase_envelope(
+        integrator, fraction, double(kStudyNormal), [&](IntegratorKind kind, double phase) {
+          return execute(point, setup(point, v, kind, fraction, phase), true);
+        });
   }
 
 private:
@@ -173,11 +119,7 @@ private:
     const double e = c_.positive(v, "restitution");
     if (!(e <= 1.0))
       throw InputError(c_.file(), "settings.restitution", "must be in (0, 1]");
-    const std::vector<double> normal = c_.numbers(v, "normal");
-    if (normal.size() != 3 || !(Vec3(normal[0], normal[1], normal[2]).norm() > 0.0) ||
-        !std::isfinite(Vec3(normal[0], normal[1], normal[2]).norm()))
-      throw InputError(c_.file(), "settings.normal", "must be a finite nonzero vector [x, y, z]");
-    const Vec3 n = Vec3(normal[0], normal[1], normal[2]).normalized();
+    const Vec3 n = oblique::read_normal(c_, v);
 
     // The incidence: an angle at a constant speed, or a normal speed with a tangential velocity
     // or a spin.
@@ -272,20 +214,9 @@ private:
     s.source = c_.file();
     s.materials = {{"sphere", m1.density, m1.youngs, m1.poisson, std::nullopt, std::nullopt},
                    {"partner", m2.density, m2.youngs, m2.poisson, std::nullopt, std::nullopt}};
-    s.contact.law = NormalLaw::Hertz;
-    s.contact.e_n = s.contact.e_n_wall = e;
-    s.contact.end_of_contact = EndOfContact::Pull;
     // The rigid plane: infinite modulus (ContactSpec's default), so E* = E / (1 - nu^2).
-    TangentialSpec& ts = s.contact.tangential;
-    ts.law = TangentialLaw::Mindlin;
-    ts.friction = mu;
-    s.threads = 1;
     s.integrator = integrator;
-
-    Scene one = s; // the masses as the framework computes them
-    one.particles = {{Vec3::Zero(), Vec3::Zero(), r1, 0}};
-    const double mass1 = make_particles(one).mass[0];
-    im.a = {mass1, r1};
+    im.a = {oblique::framework_mass(s, r1, 0), r1};
     double e_star = 0, g_star = 0;
     if (plane) {
       im.b = analytic::wall();
@@ -293,8 +224,7 @@ private:
       e_star = effective_modulus(m1.youngs, m1.poisson, s.contact.wall_youngs_modulus, 0.0);
       g_star = effective_shear_modulus(m1.youngs, m1.poisson, s.contact.wall_youngs_modulus, 0.0);
     } else {
-      one.particles = {{Vec3::Zero(), Vec3::Zero(), r2, 1}};
-      im.b = {make_particles(one).mass[0], r2};
+      im.b = {oblique::framework_mass(s, r2, 1), r2};
       im.r2 = r2;
       e_star = effective_modulus(m1.youngs, m1.poisson, m2.youngs, m2.poisson);
       g_star = effective_shear_modulus(m1.youngs, m1.poisson, m2.youngs, m2.poisson);
@@ -307,6 +237,7 @@ private:
     im.contact.e_n = e;
     im.contact.mu = mu;
     im.contact.end = EndOfContact::Pull;
+    oblique::set_contact(s, im.contact);
     // Mindlin's dashpot as the framework sets it (contact/tangential.hpp): 2 sqrt(5/6) |beta|
     // sqrt(k_t m*), k_t = 8 G* sqrt(R* delta), i.e. this times delta^(1/4).
     im.contact.tangential_damping = Hertz::damping_factor_from_restitution(e) *
@@ -335,67 +266,20 @@ private:
     return im;
   }
 
-  Observed simulate(const Impact& im, PointResult& result) const {
-    Observed o;
-    const Scene& s = im.scene;
-    const bool plane = im.partner == Partner::RigidPlane;
-    Simulation sim = compose(s);
-    const auto start = std::chrono::steady_clock::now();
-    std::visit(
-        [&](auto& engine) {
-          const Particles& p0 = engine.particles();
-          o.energy_in = kinetic_energy(p0) + rotational_energy(p0);
-          std::vector<Vec3> w_in = p0.angular_velocity;
-          const auto watch = [&o, plane, &im](const auto& en) {
-            const Particles& p = en.particles();
-            // The contact force on sphere 1 (its only force), split along the current normal.
-            const Vec3 nn = plane ? im.n : Vec3((p.position[0] - p.position[1]).normalized());
-            const Vec3 f = p.force[0];
-            const double fn = f.dot(nn);
-            o.max_normal = std::max(o.max_normal, std::abs(fn));
-            o.max_tangential = std::max(o.max_tangential, (f - fn * nn).norm());
-            return true;
-          };
-          engine.run(s.end_time, watch);
-          const Particles& p = engine.particles();
-          const Vec3 rel = plane ? p.velocity[0] : Vec3(p.velocity[0] - p.velocity[1]);
-          o.v_n = rel.dot(im.n);
-          o.v_t = rel.dot(im.t);
-          o.w1 = p.angular_velocity[0].dot(im.axis);
-          o.w2 = plane ? 0.0 : p.angular_velocity[1].dot(im.axis);
-          for (std::size_t i = 0; i < p.size(); ++i)
-            o.spin_change = std::max(o.spin_change, (p.angular_velocity[i] - w_in[i]).norm());
-          o.energy_out = kinetic_energy(p) + rotational_energy(p);
-          const double gap = plane ? p.position[0].dot(im.n) - im.r1
-                                   : (p.position[0] - p.position[1]).norm() - im.r1 - im.r2;
-          o.separated = gap > 0.0 && o.v_n > 0.0;
-          result.stats = {engine.dt(), engine.steps(), 0.0, engine.integrator_name(),
-                          engine.force_evaluations()};
-        },
-        sim);
-    result.stats.wall_seconds +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    o.slip = o.v_t - im.r1 * o.w1 - (plane ? 0.0 : im.r2 * o.w2);
-    return o;
-  }
-
   PointResult execute(const Point& point, const Setup& u, bool study) const {
     PointResult result;
     result.point = point;
-    result.table.columns = {"quantity", "simulated", "reference", "difference"};
-    const auto row = [&](Row id, double sim, double ref) {
-      result.table.rows.push_back({double(id), sim, ref, sim - ref});
-    };
+    result.table.columns = comparison_columns();
+    const ComparisonRows row{result.table};
     const Impact& im = u.main;
-    const Observed o = simulate(im, result);
+    const Observed o = oblique::simulate(im, result.stats);
     result.checks.push_back(is_true("the impact has ended: apart and separating", o.separated,
                                     "the run lasts the approach, 3 contact times and more"));
 
     // The reference at N and 2N steps per scale; its change bounds its own error.
-    const auto coarse =
-        analytic::integrate_oblique_impact(im.contact, im.a, im.b, im.in, u.reference_steps);
-    const auto ref =
-        analytic::integrate_oblique_impact(im.contact, im.a, im.b, im.in, 2.0 * u.reference_steps);
+    const oblique::References refs = oblique::integrate_references(im, u.reference_steps);
+    const auto& coarse = refs.coarse;
+    const auto& ref = refs.fine;
     const double vn = im.in.v_n, r = im.r1;
     // The normalised variables' scale mu (1 + e) v_n, with the reference's realised e.
     const double e_ref = ref.v_n / vn;
@@ -527,7 +411,7 @@ private:
       // step's allowance (and the line of centres' turn, which the integrations leave out).
       const Impact& wi = *u.wall_twin;
       PointResult twin;
-      const Observed w = simulate(wi, twin);
+      const Observed w = oblique::simulate(wi, twin.stats);
       result.stats.wall_seconds += twin.stats.wall_seconds;
       result.checks.push_back(is_true("the rigid-plane twin has ended", w.separated, "as above"));
       const auto wref = analytic::integrate_oblique_impact(wi.contact, wi.a, wi.b, wi.in,

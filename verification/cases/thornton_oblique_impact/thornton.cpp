@@ -11,24 +11,23 @@
 #include "contact/hertz.hpp"
 #include "contact/tangential.hpp"
 #include "harness/case_config.hpp"
-#include "harness/sums.hpp" // kinetic_energy
 #include "io/scene_yaml.hpp"
+#include "oblique/oblique_runs.hpp"
 #include "simulation/simulation.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
+#include <limits>
 #include <numbers>
-#include <optional>
 #include <vector>
 
 namespace vdem::verification {
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+using oblique::kDeg;
 
 // One step of the simulated contact: time since first touch, F_t on the sphere along t, and the
 // tangential displacement (the integral of the slip at the contact point since first touch).
@@ -36,14 +35,10 @@ struct LoopSample {
   double time = 0, force = 0, displacement = 0;
 };
 
-// The observables of one impact in the wall's frame: n the wall's normal, t along the incident
-// tangential velocity, spins along n x t (analytic/oblique_impact.hpp).
-struct Observed {
-  double v_n = 0, v_t = 0, w1 = 0;
+// The observables of one impact in the wall's frame (oblique_runs.hpp) and the loop.
+struct Observed : oblique::Observed {
   double centre_angle = 0, contact_point_angle = 0; // deg
-  double energy_in = 0, energy_out = 0;             // J
-  bool separated = false;
-  std::vector<LoopSample> loop; // filled at the loop angle only
+  std::vector<LoopSample> loop;                     // filled at the loop angle only
 };
 
 // Quantity ids of a point's table (README.md lists them).
@@ -75,30 +70,15 @@ struct Setup {
   double e_n = 1.0;
   double dt = 0;      // s
   double t_touch = 0; // s, first touch (no gravity: gap / v_n)
-  Vec3 n, t, axis;    // the wall's normal, the tangent, n x t
-  Scene scene;
-  analytic::ObliqueContact contact;
-  analytic::Sphere a, b;
-  analytic::Incidence in;
+  // The sphere on the wall (oblique_runs.hpp): n the wall's normal, t along the incident
+  // tangential velocity, spins along n x t.
+  oblique::Impact impact;
   double reference_steps = 0;
   long loop_samples = 0; // rows of the loop in the table (tools/plots/thornton_loop.py)
   double tol_reference = 0, tol_angle = 0, tol_spin = 0, tol_ratio = 0, tol_normal = 0,
          tol_rigid = 0, tol_energy = 0, tol_psi2 = 0, tol_omega = 0, tol_loop_force = 0,
          tol_loop_displacement = 0;
 };
-
-// A unit vector normal to n.
-Vec3 tangent_to(const Vec3& n) {
-  const Vec3 e = std::abs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
-  return n.cross(e).normalized();
-}
-
-double rotational_energy(const Particles& p) {
-  double e = 0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    e += 0.5 * 0.4 * p.mass[i] * p.radius[i] * p.radius[i] * p.angular_velocity[i].squaredNorm();
-  return e;
-}
 
 // The reference history's value at time t (linear between its samples, which include every
 // stick/slip switch the integration located).
@@ -148,10 +128,8 @@ public:
     if (!(poisson >= 0.0 && poisson < 0.5))
       throw InputError(c_.file(), "settings.sphere.poisson_ratio", "must be in [0, 0.5)");
     u.speed = c_.positive(v, "sphere.speed");
-    const std::vector<double> normal = c_.numbers(v, "normal");
-    if (normal.size() != 3 || !(Vec3(normal[0], normal[1], normal[2]).norm() > 0.0) ||
-        !std::isfinite(Vec3(normal[0], normal[1], normal[2]).norm()))
-      throw InputError(c_.file(), "settings.normal", "must be a finite nonzero vector [x, y, z]");
+    oblique::Impact& im = u.impact;
+    im.n = oblique::read_normal(c_, v);
     const double mu = c_.positive(v, "friction");
     u.e_n = c_.restitution(v, "e_n");
     const double steps = c_.positive(v, "time_step.steps_per_contact");
@@ -168,16 +146,12 @@ public:
     u.tol_loop_force = c_.tolerance(v, "loop_force_in_step_changes");
     u.tol_loop_displacement = c_.tolerance(v, "loop_displacement_in_step_changes");
 
-    Scene s;
+    Scene& s = im.scene;
     s.source = c_.file();
     s.materials = {{"sphere", density, youngs, poisson, std::nullopt, std::nullopt}};
-    Scene one = s; // the mass as the framework computes it
-    one.particles = {{Vec3::Zero(), Vec3::Zero(), u.radius, 0}};
-    const double mass = make_particles(one).mass[0];
-    u.a = {mass, u.radius};
-    u.b = analytic::wall();
-    const double m_eff = analytic::effective_mass(u.a, u.b);
-    const double r_eff = analytic::effective_radius(u.a, u.b);
+    oblique::sphere_on_plane(im, u.radius);
+    const double m_eff = analytic::effective_mass(im.a, im.b);
+    const double r_eff = analytic::effective_radius(im.a, im.b);
     const double inf = std::numeric_limits<double>::infinity();
     const double e_star = effective_modulus(youngs, poisson, inf, 0.0);
     const double g_star = effective_shear_modulus(youngs, poisson, inf, 0.0);
@@ -187,117 +161,72 @@ public:
     const double k_n = std::numbers::pi * std::numbers::pi * m_eff / (tc * tc);
     const double k_t = k_n * 2.0 * (1.0 - poisson) / (2.0 - poisson);
 
-    s.contact.law = u.hertz ? NormalLaw::Hertz : NormalLaw::LinearSpringDashpot;
-    s.contact.e_n = s.contact.e_n_wall = u.e_n;
-    s.contact.end_of_contact = EndOfContact::Pull;
-    TangentialSpec& ts = s.contact.tangential;
-    ts.law = u.hertz ? TangentialLaw::Mindlin : TangentialLaw::Linear;
-    ts.friction = mu;
-    if (!u.hertz) {
-      s.contact.k_n = s.contact.k_n_wall = k_n;
-      ts.k_t = k_t;
-    }
-    s.threads = 1;
+    im.contact.hertz = u.hertz;
+    im.contact.k_n = k_n;
+    im.contact.k_t = k_t;
+    im.contact.e_star = e_star;
+    im.contact.g_star = g_star;
+    im.contact.e_n = u.e_n;
+    im.contact.mu = mu;
+    im.contact.end = EndOfContact::Pull;
+    oblique::set_contact(s, im.contact);
     s.integrator = c_.integrator(v, "integrator");
     u.dt = tc / steps;
     s.time_step = TimeStepSpec{TimeStepSpec::Kind::Value, u.dt};
-
-    u.contact.hertz = u.hertz;
-    u.contact.k_n = k_n;
-    u.contact.k_t = k_t;
-    u.contact.e_star = e_star;
-    u.contact.g_star = g_star;
-    u.contact.e_n = u.e_n;
-    u.contact.mu = mu;
-    u.contact.end = EndOfContact::Pull;
     if (u.hertz && u.e_n < 1.0) {
       // vdem's Mindlin dashpot, 2 sqrt(5/6) |beta| sqrt(k_t m*) with k_t = 8 G* sqrt(R* delta),
       // is the reference's coefficient times delta^(1/4) (contact/tangential.hpp).
       const double ln_e = std::log(u.e_n);
       const double beta = ln_e / std::sqrt(ln_e * ln_e + std::numbers::pi * std::numbers::pi);
-      u.contact.tangential_damping = 2.0 * std::sqrt(5.0 / 6.0) * std::abs(beta) *
-                                     std::sqrt(8.0 * g_star * std::sqrt(r_eff) * m_eff);
+      im.contact.tangential_damping = 2.0 * std::sqrt(5.0 / 6.0) * std::abs(beta) *
+                                      std::sqrt(8.0 * g_star * std::sqrt(r_eff) * m_eff);
     }
-    u.in = {u.speed * std::cos(u.theta), u.speed * std::sin(u.theta), 0.0, 0.0};
-
-    u.n = Vec3(normal[0], normal[1], normal[2]).normalized();
-    u.t = tangent_to(u.n);
-    u.axis = u.n.cross(u.t);
     const double gap = 0.01 * u.radius;
-    const double v_n = u.speed * std::cos(u.theta);
-    u.t_touch = gap / v_n;
-    const Vec3 vel = u.speed * (std::sin(u.theta) * u.t - std::cos(u.theta) * u.n);
-    s.walls = {{Vec3::Zero(), u.n, "wall"}};
-    s.particles = {{(u.radius + gap) * u.n, vel, u.radius, 0}};
-    // Approach, the contact (Hertz lasts longer at the smaller normal speed, as v_n^(-1/5)),
-    // and as long again apart.
-    s.end_time = 2.0 * gap / v_n + 3.0 * tc * std::pow(u.speed / v_n, 0.2);
+    oblique::place_on_plane(im, u.speed, u.theta, gap, tc);
+    u.t_touch = gap / (u.speed * std::cos(u.theta));
     validate_scene(s);
-    u.scene = std::move(s);
     return [this, point, u] { return execute(point, u); };
   }
 
 private:
   Observed simulate(const Setup& u, PointResult& result) const {
-    Observed o;
-    const Scene& s = u.scene;
-    Simulation sim = compose(s);
-    const auto start = std::chrono::steady_clock::now();
+    const oblique::Impact& im = u.impact;
     const double r = u.radius;
-    std::visit(
-        [&](auto& engine) {
-          const Particles& p0 = engine.particles();
-          o.energy_in = kinetic_energy(p0) + rotational_energy(p0);
-          // The loop: after each step inside the contact, F_t and the displacement, the slip at
-          // the contact point v_s = v_t - (r - delta/2) w integrated by the trapezoid rule from
-          // first touch (the free flight's slip before the first step inside).
-          double last_time = u.t_touch, last_slip = u.in.v_t, displacement = 0.0;
-          bool inside = false, done = false;
-          engine.run(s.end_time, [&](const auto& e) {
-            if (!u.loop || done)
-              return true;
-            const Particles& p = e.particles();
-            const double overlap = r - p.position[0].dot(u.n);
-            if (!(overlap > 0.0)) {
-              done = inside;
-              return true;
-            }
-            const double slip =
-                p.velocity[0].dot(u.t) - (r - 0.5 * overlap) * p.angular_velocity[0].dot(u.axis);
-            const double time = e.time();
-            displacement += 0.5 * (slip + last_slip) * (time - last_time);
-            inside = true;
-            last_time = time;
-            last_slip = slip;
-            o.loop.push_back({time - u.t_touch, p.force[0].dot(u.t), displacement});
-            return true;
-          });
-          const Particles& p = engine.particles();
-          const Vec3 rel = p.velocity[0];
-          o.v_n = rel.dot(u.n);
-          o.v_t = rel.dot(u.t);
-          o.w1 = p.angular_velocity[0].dot(u.axis);
-          o.energy_out = kinetic_energy(p) + rotational_energy(p);
-          const double gap = p.position[0].dot(u.n) - u.radius;
-          o.separated = gap > 0.0 && o.v_n > 0.0;
-          result.stats = {engine.dt(), engine.steps(), 0.0, engine.integrator_name(),
-                          engine.force_evaluations()};
-        },
-        sim);
-    result.stats.wall_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const double slip = o.v_t - u.radius * o.w1;
+    // The loop: after each step inside the contact, F_t and the displacement, the slip at the
+    // contact point v_s = v_t - (r - delta/2) w integrated by the trapezoid rule from first
+    // touch (the free flight's slip before the first step inside).
+    std::vector<LoopSample> loop;
+    double last_time = u.t_touch, last_slip = im.in.v_t, displacement = 0.0;
+    bool inside = false, done = false;
+    Observed o;
+    static_cast<oblique::Observed&>(o) = oblique::simulate(im, result.stats, [&](const auto& e) {
+      if (!u.loop || done)
+        return;
+      const Particles& p = e.particles();
+      const double overlap = r - p.position[0].dot(im.n);
+      if (!(overlap > 0.0)) {
+        done = inside;
+        return;
+      }
+      const double slip =
+          p.velocity[0].dot(im.t) - (r - 0.5 * overlap) * p.angular_velocity[0].dot(im.axis);
+      const double time = e.time();
+      displacement += 0.5 * (slip + last_slip) * (time - last_time);
+      inside = true;
+      last_time = time;
+      last_slip = slip;
+      loop.push_back({time - u.t_touch, p.force[0].dot(im.t), displacement});
+    });
+    o.loop = std::move(loop);
     o.centre_angle = std::atan2(o.v_t, o.v_n) / kDeg;
-    o.contact_point_angle = std::atan2(slip, o.v_n) / kDeg;
+    o.contact_point_angle = std::atan2(o.slip, o.v_n) / kDeg;
     return o;
   }
 
   // The loop's checks: every simulated step against the reference history at the same time.
   void check_loop(const Setup& u, const Observed& o, const std::vector<analytic::ContactSample>& h,
                   PointResult& result) const {
-    const auto row = [&](Row id, double sim, double ref) {
-      result.table.rows.push_back({double(id), sim, ref, sim - ref});
-    };
+    const ComparisonRows row{result.table};
     result.checks.push_back(is_true("the loop: the reference has a history", h.size() >= 2,
                                     "integrate_oblique_impact samples every step"));
     if (h.size() < 2)
@@ -353,36 +282,29 @@ private:
   }
 
   PointResult execute(const Point& point, const Setup& u) const {
+    const oblique::Impact& im = u.impact;
     PointResult result;
     result.point = point;
-    result.table.columns = {"quantity", "simulated", "reference", "difference"};
+    result.table.columns = comparison_columns();
     const Observed o = simulate(u, result);
-    const auto row = [&](Row id, double sim, double ref) {
-      result.table.rows.push_back({double(id), sim, ref, sim - ref});
-    };
+    const ComparisonRows row{result.table};
     result.checks.push_back(is_true("the impact has ended: apart and separating", o.separated,
                                     "the run lasts the approach, 3 contact times and more"));
 
     // The reference: the fine integration at N and 2N steps per scale, its change bounding its
     // own error.
     std::vector<analytic::ContactSample> history;
-    const auto coarse =
-        analytic::integrate_oblique_impact(u.contact, u.a, u.b, u.in, u.reference_steps);
-    const auto ref = analytic::integrate_oblique_impact(
-        u.contact, u.a, u.b, u.in, 2.0 * u.reference_steps, u.loop ? &history : nullptr);
+    const oblique::References refs =
+        oblique::integrate_references(im, u.reference_steps, u.loop ? &history : nullptr);
+    const auto& ref = refs.fine;
     const double v = u.speed, r = u.radius;
-    const double change =
-        std::max({std::abs(coarse.v_n - ref.v_n) / v, std::abs(coarse.v_t - ref.v_t) / v,
-                  std::abs(r * (coarse.w1 - ref.w1)) / v});
-    result.checks.push_back(
-        at_most("fine integration: change of v_n', v_t', r w' (/ v) from N to 2N steps", change,
-                u.tol_reference, "its own error, far below the limits (README)"));
+    result.checks.push_back(oblique::reference_change_over_speed(refs, v, r, u.tol_reference));
 
     // Thornton's normalised variables, with e the integration's v_n' / v_n (e_n for the linear
     // law; damped Hertz's restitution is close to e_n) and the full radius in the slip.
-    const double e = ref.v_n / u.in.v_n;
-    const double scale = u.contact.mu * (1.0 + e) * u.in.v_n;
-    const double psi1 = 2.0 * u.in.v_t / scale;
+    const double e = ref.v_n / im.in.v_n;
+    const double scale = im.contact.mu * (1.0 + e) * im.in.v_n;
+    const double psi1 = 2.0 * im.in.v_t / scale;
     const double psi2 = 2.0 * (o.v_t - r * o.w1) / scale, psi2_ref = 2.0 * ref.slip / scale;
     const double omega = 2.0 * r * o.w1 / scale, omega_ref = 2.0 * r * ref.w1 / scale;
     row(kPsi1, psi1, psi1);
@@ -392,8 +314,8 @@ private:
     row(kCentreAngle, o.centre_angle, ref_centre);
     row(kContactAngle, o.contact_point_angle, ref_contact);
     row(kSpin, r * o.w1 / v, r * ref.w1 / v);
-    row(kTangentialRatio, o.v_t / u.in.v_t, ref.v_t / u.in.v_t);
-    row(kNormalRatio, o.v_n / u.in.v_n, ref.v_n / u.in.v_n);
+    row(kTangentialRatio, o.v_t / im.in.v_t, ref.v_t / im.in.v_t);
+    row(kNormalRatio, o.v_n / im.in.v_n, ref.v_n / im.in.v_n);
 
     result.checks.push_back(
         within("psi2 (rebound slip) vs the fine integration", psi2, psi2_ref, u.tol_psi2, "row 2"));
@@ -406,9 +328,9 @@ private:
     result.checks.push_back(within("spin r w' / v vs the fine integration", r * o.w1 / v,
                                    r * ref.w1 / v, u.tol_spin, "row 6"));
     result.checks.push_back(within("tangential restitution v_t' / v_t vs the fine integration",
-                                   o.v_t / u.in.v_t, ref.v_t / u.in.v_t, u.tol_ratio, "row 7"));
+                                   o.v_t / im.in.v_t, ref.v_t / im.in.v_t, u.tol_ratio, "row 7"));
     result.checks.push_back(within("normal restitution v_n' / v_n vs the fine integration",
-                                   o.v_n / u.in.v_n, ref.v_n / u.in.v_n, u.tol_normal, "row 8"));
+                                   o.v_n / im.in.v_n, ref.v_n / im.in.v_n, u.tol_normal, "row 8"));
     // Mindlin's stiffness on the whole displacement gains energy while loading (doc/physics.md
     // section 10), so the loss is compared with the integration's, not with zero.
     result.checks.push_back(within(
@@ -422,9 +344,9 @@ private:
     // Not with a tangential dashpot (damped Mindlin): its part of the trial force lets the
     // contact stick again while rigid theory slides (the integration switches 5 to 7 times at
     // every angle, README), so the theory does not describe that contact.
-    const auto rigid = analytic::rigid_oblique_impact(u.a, u.b, u.in, u.contact.mu, e);
-    if (rigid.slides_throughout && u.contact.tangential_damping == 0.0) {
-      const double vt_rigid = u.in.v_t - u.contact.mu * (u.in.v_n + o.v_n);
+    const auto rigid = analytic::rigid_oblique_impact(im.a, im.b, im.in, im.contact.mu, e);
+    if (rigid.slides_throughout && im.contact.tangential_damping == 0.0) {
+      const double vt_rigid = im.in.v_t - im.contact.mu * (im.in.v_n + o.v_n);
       row(kRigidTangential, o.v_t / v, vt_rigid / v);
       row(kRigidOmega, omega, 5.0);
       result.checks.push_back(within("sliding throughout: v_t' / v vs rigid-body theory", o.v_t / v,

@@ -9,6 +9,7 @@
 #include "io/checkpoint.hpp"
 #include "io/scene_yaml.hpp"
 #include "simulation/simulation.hpp"
+#include "test_helpers.hpp"
 
 #include <H5Cpp.h>
 #include <fmt/format.h>
@@ -28,9 +29,7 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string temp_file(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "vdem_test_checkpoint";
-  fs::create_directories(dir);
-  return (dir / name).string();
+  return test::temp_path("vdem_test_checkpoint", name);
 }
 
 // A seed from the environment (to repeat a run) or drawn afresh, printed either way.
@@ -307,15 +306,7 @@ TEST(Checkpoint, ContactHistoryRotationAndAdamsBashforthRatesSurviveAResume) {
 
 namespace {
 
-const char* kSmall = R"(gravity: [0, 0, -9.81]
-materials: [{name: m, density: 2600}]
-contact: {k_n: 5.0e5, e_n: 0.9}
-walls: [{box: {min: [0, 0, 0], max: [1, 1, 1]}}]
-particles: [{position: [0.5, 0.5, 0.5], radius: 0.1, material: m}]
-integrator: velocity_verlet
-time_step: {value: 1.0e-5}
-end_time: 1.0
-)";
+const std::string kSmall = test::ball_in_box_yaml("5.0e5");
 
 std::string checkpoint_of(const std::string& yaml, const std::string& name) {
   const Scene s = parse_scene(yaml, "a.yaml");

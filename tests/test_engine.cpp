@@ -4,6 +4,7 @@
 #include "io/scene_yaml.hpp"
 #include "scene/contact_models.hpp"
 #include "simulation/simulation.hpp"
+#include "test_helpers.hpp"
 
 #include <gtest/gtest.h>
 
@@ -19,15 +20,7 @@ using namespace vdem;
 
 namespace {
 
-const char* kBounce = R"(gravity: [0, 0, -9.81]
-materials: [{name: m, density: 2600}]
-contact: {k_n: 5.0e6, e_n: 0.9}
-walls: [{box: {min: [0, 0, 0], max: [1, 1, 1]}}]
-particles: [{position: [0.5, 0.5, 0.5], radius: 0.1, material: m}]
-integrator: velocity_verlet
-time_step: {value: 1.0e-5}
-end_time: 1.0
-)";
+const std::string kBounce = test::ball_in_box_yaml("5.0e6");
 
 // Two spheres flying at each other without gravity or walls.
 const char* kPair = R"(materials: [{name: m, density: 2500}]
@@ -246,20 +239,8 @@ TEST(EventRk4, PairCollisionRestitutionAtACoarseStep) {
 }
 
 namespace {
-// Three spheres in a box, each in its own lane 1 m wide (|v_y| <= 0.3 m/s), so they never meet
-// each other, but they hit the floor and the walls.
-const char* kApart = R"(gravity: [0, 0, -9.81]
-materials: [{name: m, density: 2600}]
-contact: {k_n: 5.0e5, e_n: 0.8}
-walls: [{box: {min: [0, 0, 0], max: [3, 3, 1]}}]
-particles:
-  - {position: [0.5, 0.5, 0.5], velocity: [-2.0, -0.3, 0], radius: 0.1, material: m}
-  - {position: [1.5, 1.5, 0.3], velocity: [1.5, 0.0, 1.0], radius: 0.12, material: m}
-  - {position: [2.5, 2.5, 0.7], velocity: [2.5, 0.2, -1.0], radius: 0.08, material: m}
-integrator: velocity_verlet
-time_step: {value: 1.0e-4}  # a value: a fraction would also count the pair contacts
-end_time: 1.0
-)";
+// Three spheres in a box, each in its own lane, hitting the floor and the walls, never each other.
+const std::string kApart = test::three_lanes_yaml();
 } // namespace
 
 TEST(FusedPass, SameNumbersAsTheStagedLoopForEveryStagedIntegrator) {
@@ -270,26 +251,10 @@ TEST(FusedPass, SameNumbersAsTheStagedLoopForEveryStagedIntegrator) {
   for (IntegratorKind k : {IntegratorKind::SymplecticEuler, IntegratorKind::VelocityVerlet,
                            IntegratorKind::AdamsBashforthMfix}) {
     SCOPED_TRACE(static_cast<int>(k));
-    std::vector<Particles> end;
-    long wall_contacts = 0;
-    for (NeighborMethod m : {NeighborMethod::None, NeighborMethod::VerletList}) {
-      Scene s = parse_scene(kApart, "apart");
-      s.integrator = k;
-      s.neighbor_search.method = m;
-      Simulation sim = compose(s);
-      std::visit(
-          [&](auto& e) {
-            EXPECT_EQ(e.forces().per_particle(), m == NeighborMethod::None);
-            e.run(1.0, [&](const auto& en) {
-              for (int c : en.particles().contacts)
-                wall_contacts += c;
-              return true;
-            });
-          },
-          sim);
-      end.push_back(std::visit([](const auto& e) { return e.particles(); }, sim));
-    }
-    EXPECT_GT(wall_contacts, 1000) << "the particles must hit walls for this to test anything";
+    const test::FusedAndStaged runs =
+        test::run_fused_and_staged(parse_scene(kApart, "apart"), k, 1.0);
+    const std::vector<Particles>& end = runs.end;
+    EXPECT_GT(runs.wall_contacts, 1000) << "the particles must hit walls for this to test anything";
     for (std::size_t i = 0; i < end[0].size(); ++i) {
       EXPECT_EQ(end[0].position[i], end[1].position[i]) << "particle " << i;
       EXPECT_EQ(end[0].velocity[i], end[1].velocity[i]) << "particle " << i;

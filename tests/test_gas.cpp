@@ -5,6 +5,7 @@
 #include "scene/properties.hpp"
 #include "scene/stability.hpp"
 #include "simulation/simulation.hpp"
+#include "test_helpers.hpp"
 
 #include <gtest/gtest.h>
 
@@ -264,19 +265,8 @@ TEST(GasScene, SceneWithoutGasBuildsNone) {
 namespace {
 // Three spheres in a box, in their own lanes, in a dense viscous gas flowing sideways and up:
 // they hit the floor and the walls and are dragged (Re up to about 1e5).
-const char* kGasBox = R"(gravity: [0, 0, -9.81]
-materials: [{name: m, density: 2600}]
-contact: {k_n: 5.0e5, e_n: 0.8}
-walls: [{box: {min: [0, 0, 0], max: [3, 3, 1]}}]
-particles:
-  - {position: [0.5, 0.5, 0.5], velocity: [-2.0, -0.3, 0], radius: 0.1, material: m}
-  - {position: [1.5, 1.5, 0.3], velocity: [1.5, 0.0, 1.0], radius: 0.12, material: m}
-  - {position: [2.5, 2.5, 0.7], velocity: [2.5, 0.2, -1.0], radius: 0.08, material: m}
-gas: {density: 1000, viscosity: 1.0e-3, velocity: [0.3, 0, 0.5]}
-integrator: velocity_verlet
-time_step: {value: 1.0e-4}
-end_time: 1.0
-)";
+const std::string kGasBox =
+    test::three_lanes_yaml("gas: {density: 1000, viscosity: 1.0e-3, velocity: [0.3, 0, 0.5]}\n");
 } // namespace
 
 TEST(GasScene, FusedPassGivesTheStagedLoopsNumbersWithAGas) {
@@ -286,32 +276,16 @@ TEST(GasScene, FusedPassGivesTheStagedLoopsNumbersWithAGas) {
   for (IntegratorKind k : {IntegratorKind::SymplecticEuler, IntegratorKind::VelocityVerlet,
                            IntegratorKind::AdamsBashforthMfix}) {
     SCOPED_TRACE(to_string(k));
-    std::vector<Particles> end;
-    long wall_contacts = 0;
-    for (NeighborMethod m : {NeighborMethod::None, NeighborMethod::VerletList}) {
-      Scene s = parse_scene(kGasBox, "gas_box");
-      s.integrator = k;
-      s.neighbor_search.method = m;
-      Simulation sim = compose(s);
-      std::visit(
-          [&](auto& e) {
-            EXPECT_EQ(e.forces().per_particle(), m == NeighborMethod::None);
-            e.run(1.0, [&](const auto& en) {
-              for (int c : en.particles().contacts)
-                wall_contacts += c;
-              return true;
-            });
-            end.push_back(e.particles());
-          },
-          sim);
-    }
+    const test::FusedAndStaged runs =
+        test::run_fused_and_staged(parse_scene(kGasBox, "gas_box"), k, 1.0);
+    const std::vector<Particles>& end = runs.end;
     Scene vacuum = parse_scene(kGasBox, "gas_box");
     vacuum.integrator = k;
     vacuum.gas.reset();
     Simulation sim = compose(vacuum);
     std::visit([](auto& e) { e.run(1.0); }, sim);
     const Particles without = std::visit([](const auto& e) { return e.particles(); }, sim);
-    EXPECT_GT(wall_contacts, 1000);
+    EXPECT_GT(runs.wall_contacts, 1000);
     for (std::size_t i = 0; i < end[0].size(); ++i) {
       EXPECT_EQ(end[0].position[i], end[1].position[i]) << "particle " << i;
       EXPECT_EQ(end[0].velocity[i], end[1].velocity[i]) << "particle " << i;

@@ -7,6 +7,7 @@
 #include "scene/contact_models.hpp"
 #include "scene/properties.hpp"
 #include "simulation/simulation.hpp"
+#include "test_helpers.hpp"
 
 #include <gtest/gtest.h>
 
@@ -18,15 +19,7 @@ using namespace vdem;
 namespace {
 
 Scene box_scene(const Vec3& gravity) {
-  Scene s = parse_scene(R"(materials: [{name: m, density: 2600}]
-contact: {k_n: 1.0e5, e_n: 0.9}
-walls: [{box: {min: [0, 0, 0], max: [1, 1, 1]}}]
-particles: [{position: [0.5, 0.5, 0.5], radius: 0.1, material: m}]
-integrator: velocity_verlet
-time_step: {value: 1.0e-5}
-end_time: 1.0
-)",
-                        "box");
+  Scene s = parse_scene(test::ball_in_box_yaml("1.0e5"), "box");
   s.gravity = gravity;
   return s;
 }

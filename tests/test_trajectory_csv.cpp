@@ -1,6 +1,7 @@
 // The trajectory CSV: its header, one row per particle per frame, and positions and velocities
 // written with 17 significant digits, so that reading them back gives the same doubles.
 #include "io/trajectory_csv.hpp"
+#include "test_helpers.hpp"
 
 #include <gtest/gtest.h>
 
@@ -32,9 +33,7 @@ std::vector<std::string> fields(const std::string& line) {
 }
 
 std::string temp_file(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "vdem_test_trajectory_csv";
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
+  return vdem::test::temp_path("vdem_test_trajectory_csv", name);
 }
 
 } // namespace

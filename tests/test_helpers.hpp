@@ -1,0 +1,88 @@
+#pragma once
+// What several test files share: a path for a temporary file, the scenes more than one file
+// runs, and the fused pass run beside the staged loops.
+#include "io/scene_yaml.hpp"
+#include "simulation/simulation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace vdem::test {
+
+// `name` in the folder `folder` of the system's temporary directory (created if need be).
+inline std::string temp_path(const std::string& folder, const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / folder;
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+// DEM02's particle: one sphere (r = 0.1 m, rho = 2600 kg/m^3) released at rest at the centre of
+// the unit box of walls under gravity, e_n = 0.9, velocity Verlet at dt = 1e-5 s for 1 s; k_n
+// (N/m) as written in the YAML, e.g. "5.0e5".
+inline std::string ball_in_box_yaml(const std::string& k_n) {
+  return "gravity: [0, 0, -9.81]\n"
+         "materials: [{name: m, density: 2600}]\n"
+         "contact: {k_n: " +
+         k_n +
+         ", e_n: 0.9}\n"
+         "walls: [{box: {min: [0, 0, 0], max: [1, 1, 1]}}]\n"
+         "particles: [{position: [0.5, 0.5, 0.5], radius: 0.1, material: m}]\n"
+         "integrator: velocity_verlet\n"
+         "time_step: {value: 1.0e-5}\n"
+         "end_time: 1.0\n";
+}
+
+// Three spheres in a 3 x 3 x 1 m box under gravity, each in its own lane 1 m wide (|v_y| <= 0.3
+// m/s), so they never meet each other but hit the floor and the walls; velocity Verlet at a
+// step given as a value (a fraction would also count the pair contacts) for 1 s. `extra`: more
+// top-level keys (a gas).
+inline std::string three_lanes_yaml(const std::string& extra = "") {
+  return R"(gravity: [0, 0, -9.81]
+materials: [{name: m, density: 2600}]
+contact: {k_n: 5.0e5, e_n: 0.8}
+walls: [{box: {min: [0, 0, 0], max: [3, 3, 1]}}]
+particles:
+  - {position: [0.5, 0.5, 0.5], velocity: [-2.0, -0.3, 0], radius: 0.1, material: m}
+  - {position: [1.5, 1.5, 0.3], velocity: [1.5, 0.0, 1.0], radius: 0.12, material: m}
+  - {position: [2.5, 2.5, 0.7], velocity: [2.5, 0.2, -1.0], radius: 0.08, material: m}
+)" + extra +
+         R"(integrator: velocity_verlet
+time_step: {value: 1.0e-4}
+end_time: 1.0
+)";
+}
+
+// A scene without pair contacts run to t_end with integrator k twice: without a neighbour
+// search (the engine's fused pass, particle by particle) and with a Verlet list (the staged
+// loops). The end states, in that order, and the wall contacts counted over the steps of both.
+struct FusedAndStaged {
+  std::vector<Particles> end;
+  long wall_contacts = 0;
+};
+
+inline FusedAndStaged run_fused_and_staged(const Scene& scene, IntegratorKind k, double t_end) {
+  FusedAndStaged out;
+  for (NeighborMethod m : {NeighborMethod::None, NeighborMethod::VerletList}) {
+    Scene s = scene;
+    s.integrator = k;
+    s.neighbor_search.method = m;
+    Simulation sim = compose(s);
+    std::visit(
+        [&](auto& e) {
+          EXPECT_EQ(e.forces().per_particle(), m == NeighborMethod::None);
+          e.run(t_end, [&](const auto& en) {
+            for (int c : en.particles().contacts)
+              out.wall_contacts += c;
+            return true;
+          });
+          out.end.push_back(e.particles());
+        },
+        sim);
+  }
+  return out;
+}
+
+} // namespace vdem::test

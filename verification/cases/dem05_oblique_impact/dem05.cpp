@@ -84,18 +84,9 @@ private:
   PointRun prepare_with(const Point& point, const std::string& v, IntegratorKind integrator,
                         std::optional<double> fraction, double phase = 0.0) const {
     Setup u;
-    const std::string law = point.option("law");
-    if (law != "lsd" && law != "hertz")
-      throw InputError(
-          c_.file(), point.origin + ".law",
-          fmt::format("must be lsd or hertz, got '{}' (point '{}')", law, point.label));
-    u.hertz = law == "hertz";
+    u.hertz = oblique::read_hertz(c_, point, "lsd");
+    u.theta = oblique::read_theta(c_, point, true);
     const double theta_deg = point.value("theta");
-    if (!(theta_deg >= 0.0 && theta_deg < 90.0))
-      throw InputError(
-          c_.file(), point.origin + ".theta",
-          fmt::format("must be in [0, 90) degrees, got {} (point '{}')", theta_deg, point.label));
-    u.theta = theta_deg * kDeg;
 
     u.radius = c_.positive(v, "sphere.radius");
     const double density = c_.positive(v, "sphere.density");

@@ -4,7 +4,27 @@
 #include "harness/geometry.hpp"
 #include "io/scene_yaml.hpp"
 
+#include <fmt/format.h>
+
 namespace vdem::verification::oblique {
+
+bool read_hertz(const CaseConfig& c, const Point& point, const std::string& linear_name) {
+  const std::string law = point.option("law");
+  if (law != linear_name && law != "hertz")
+    throw InputError(
+        c.file(), point.origin + ".law",
+        fmt::format("must be {} or hertz, got '{}' (point '{}')", linear_name, law, point.label));
+  return law == "hertz";
+}
+
+double read_theta(const CaseConfig& c, const Point& point, bool head_on_allowed) {
+  const double theta_deg = point.value("theta");
+  if (!((head_on_allowed ? theta_deg >= 0.0 : theta_deg > 0.0) && theta_deg < 90.0))
+    throw InputError(c.file(), point.origin + ".theta",
+                     fmt::format("must be in {}0, 90) degrees, got {} (point '{}')",
+                                 head_on_allowed ? "[" : "(", theta_deg, point.label));
+  return theta_deg * kDeg;
+}
 
 Vec3 read_normal(const CaseConfig& c, const std::string& v) {
   const std::vector<double> normal = c.numbers(v, "normal");

@@ -44,6 +44,13 @@ struct Observed {
   bool separated = false;
 };
 
+// A point's `law`: true for hertz, false for the linear law (named `linear_name` in the case's
+// YAML); anything else is refused.
+bool read_hertz(const CaseConfig& c, const Point& point, const std::string& linear_name);
+
+// A point's `theta` in degrees, in [0, 90) (head on allowed) or else (0, 90); in radians.
+double read_theta(const CaseConfig& c, const Point& point, bool head_on_allowed);
+
 // settings.normal of variant v: a finite nonzero vector [x, y, z], normalised.
 Vec3 read_normal(const CaseConfig& c, const std::string& v);
 

@@ -104,18 +104,9 @@ public:
 
   PointRun prepare(const Point& point, const std::string& v) const override {
     Setup u;
-    const std::string law = point.option("law");
-    if (law != "linear" && law != "hertz")
-      throw InputError(
-          c_.file(), point.origin + ".law",
-          fmt::format("must be linear or hertz, got '{}' (point '{}')", law, point.label));
-    u.hertz = law == "hertz";
+    u.hertz = oblique::read_hertz(c_, point, "linear");
+    u.theta = oblique::read_theta(c_, point, false);
     const double theta_deg = point.value("theta");
-    if (!(theta_deg > 0.0 && theta_deg < 90.0))
-      throw InputError(
-          c_.file(), point.origin + ".theta",
-          fmt::format("must be in (0, 90) degrees, got {} (point '{}')", theta_deg, point.label));
-    u.theta = theta_deg * kDeg;
     u.loop = std::abs(theta_deg - c_.positive(v, "loop_angle")) < 1e-9;
     u.loop_samples = c_.integer(v, "loop_table_samples");
     if (u.loop_samples < 0)

@@ -54,8 +54,7 @@ struct Setup {
   double reference_steps = 0;
   std::optional<double> mfix_angle;       // deg
   std::optional<double> experiment_angle; // deg, interpolated
-  double tol_reference = 0, tol_angle = 0, tol_spin = 0, tol_ratio = 0, tol_normal = 0,
-         tol_rigid = 0, tol_energy = 0;
+  oblique::PlaneTolerances tol;
 };
 
 class Dem05 final : public ConfiguredCase {
@@ -114,13 +113,7 @@ private:
       steps = c_.positive(v, "time_step.steps_per_contact");
     }
     u.reference_steps = c_.positive(v, "reference_steps_per_scale");
-    u.tol_reference = c_.tolerance(v, "reference_convergence");
-    u.tol_angle = c_.tolerance(v, "rebound_angle_deg");
-    u.tol_spin = c_.tolerance(v, "spin_over_speed");
-    u.tol_ratio = c_.tolerance(v, "tangential_restitution");
-    u.tol_normal = c_.tolerance(v, "normal_restitution");
-    u.tol_rigid = c_.tolerance(v, "rigid_tangential_over_speed");
-    u.tol_energy = c_.tolerance(v, "energy_relative");
+    u.tol = oblique::read_plane_tolerances(c_, v);
     read_published(v, u, theta_deg);
 
     Scene& s = im.scene;
@@ -207,7 +200,7 @@ private:
     const oblique::References refs = oblique::integrate_references(im, u.reference_steps);
     const auto& ref = refs.fine;
     const double v = u.speed, r = u.radius;
-    result.checks.push_back(oblique::reference_change_over_speed(refs, v, r, u.tol_reference));
+    result.checks.push_back(oblique::reference_change_over_speed(refs, v, r, u.tol.reference));
 
     const double ref_centre = ref.centre_angle / kDeg, ref_contact = ref.contact_point_angle / kDeg;
     row(kCentreAngle, centre_angle, ref_centre);
@@ -230,24 +223,24 @@ private:
     }
 
     result.checks.push_back(within("rebound angle of the centre (deg) vs the fine integration",
-                                   centre_angle, ref_centre, u.tol_angle, "row 1"));
+                                   centre_angle, ref_centre, u.tol.angle, "row 1"));
     result.checks.push_back(within("rebound angle of the contact point (deg) vs the integration",
-                                   contact_point_angle, ref_contact, u.tol_angle, "row 2"));
+                                   contact_point_angle, ref_contact, u.tol.angle, "row 2"));
     result.checks.push_back(within("spin r w' / v vs the fine integration", r * o.w1 / v,
-                                   r * ref.w1 / v, u.tol_spin, "row 3"));
+                                   r * ref.w1 / v, u.tol.spin, "row 3"));
     if (has_vt)
       result.checks.push_back(within("tangential restitution v_t' / v_t vs the fine integration",
-                                     o.v_t / im.in.v_t, ref.v_t / im.in.v_t, u.tol_ratio, "row 4"));
+                                     o.v_t / im.in.v_t, ref.v_t / im.in.v_t, u.tol.ratio, "row 4"));
     else // head on: no tangential force may arise
-      result.checks.push_back(at_most("head on: |v_t'| / v", std::abs(o.v_t) / v, u.tol_ratio,
+      result.checks.push_back(at_most("head on: |v_t'| / v", std::abs(o.v_t) / v, u.tol.ratio,
                                       "row 4: no friction without slip"));
     result.checks.push_back(within("normal restitution v_n' / v_n vs the fine integration (e = 1)",
-                                   o.v_n / im.in.v_n, ref.v_n / im.in.v_n, u.tol_normal, "row 5"));
+                                   o.v_n / im.in.v_n, ref.v_n / im.in.v_n, u.tol.normal, "row 5"));
     // Mindlin's stiffness on the whole displacement gains energy while loading (doc/physics.md
     // section 10), so the loss is compared with the integration's, not with zero.
     result.checks.push_back(within(
         "energy after / before - 1 vs the fine integration", o.energy_out / o.energy_in - 1.0,
-        ref.energy_out / ref.energy_in - 1.0, u.tol_energy, "the same contact, the same loss"));
+        ref.energy_out / ref.energy_in - 1.0, u.tol.energy, "the same contact, the same loss"));
 
     // Sliding throughout: rigid-body theory is exact for v_t' (the bound's impulse is the whole
     // normal impulse, doc/physics.md section 10), and bounds the spin (the lever is r - delta/2).
@@ -258,18 +251,18 @@ private:
       result.table.rows.push_back(
           {double(kRigidTangential), o.v_t / v, vt_rigid / v, (o.v_t - vt_rigid) / v});
       result.checks.push_back(within("sliding throughout: v_t' / v vs rigid-body theory", o.v_t / v,
-                                     vt_rigid / v, u.tol_rigid, "row 8"));
+                                     vt_rigid / v, u.tol.rigid, "row 8"));
       result.checks.push_back(within("sliding throughout: the reference's v_t' vs rigid theory",
-                                     ref.v_t / v, rigid.v_t / v, u.tol_reference,
+                                     ref.v_t / v, rigid.v_t / v, u.tol.reference,
                                      "the two references agree"));
       // Spin between rigid (1 - delta_max / (2 r)) and rigid, with the integrator's allowance.
       const double w_rigid = rigid.w1 * r / v;
       const double w_low = w_rigid * (1.0 - ref.max_overlap / (2.0 * r));
       result.checks.push_back(at_most("sliding throughout: r w' / v below rigid theory",
-                                      r * o.w1 / v - w_rigid, u.tol_spin,
+                                      r * o.w1 / v - w_rigid, u.tol.spin,
                                       "the lever r - delta/2 is shorter than r"));
       result.checks.push_back(at_least("sliding throughout: r w' / v above rigid (1 - d_max/2r)",
-                                       r * o.w1 / v - w_low, -u.tol_spin,
+                                       r * o.w1 / v - w_low, -u.tol.spin,
                                        "the lever is at least r - delta_max / 2"));
     }
     return result;

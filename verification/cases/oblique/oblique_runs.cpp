@@ -26,6 +26,18 @@ double read_theta(const CaseConfig& c, const Point& point, bool head_on_allowed)
   return theta_deg * kDeg;
 }
 
+PlaneTolerances read_plane_tolerances(const CaseConfig& c, const std::string& v) {
+  PlaneTolerances t;
+  t.reference = c.tolerance(v, "reference_convergence");
+  t.angle = c.tolerance(v, "rebound_angle_deg");
+  t.spin = c.tolerance(v, "spin_over_speed");
+  t.ratio = c.tolerance(v, "tangential_restitution");
+  t.normal = c.tolerance(v, "normal_restitution");
+  t.rigid = c.tolerance(v, "rigid_tangential_over_speed");
+  t.energy = c.tolerance(v, "energy_relative");
+  return t;
+}
+
 Vec3 read_normal(const CaseConfig& c, const std::string& v) {
   const std::vector<double> normal = c.numbers(v, "normal");
   if (normal.size() != 3 || !(Vec3(normal[0], normal[1], normal[2]).norm() > 0.0) ||

@@ -51,6 +51,15 @@ bool read_hertz(const CaseConfig& c, const Point& point, const std::string& line
 // A point's `theta` in degrees, in [0, 90) (head on allowed) or else (0, 90); in radians.
 double read_theta(const CaseConfig& c, const Point& point, bool head_on_allowed);
 
+// The limits DEM05 and THORNTON both check a sphere on the plane against (each case's README
+// says where they come from): tolerances.reference_convergence, rebound_angle_deg,
+// spin_over_speed, tangential_restitution, normal_restitution, rigid_tangential_over_speed and
+// energy_relative of variant v, read in that order.
+struct PlaneTolerances {
+  double reference = 0, angle = 0, spin = 0, ratio = 0, normal = 0, rigid = 0, energy = 0;
+};
+PlaneTolerances read_plane_tolerances(const CaseConfig& c, const std::string& v);
+
 // settings.normal of variant v: a finite nonzero vector [x, y, z], normalised.
 Vec3 read_normal(const CaseConfig& c, const std::string& v);
 

@@ -75,9 +75,8 @@ struct Setup {
   oblique::Impact impact;
   double reference_steps = 0;
   long loop_samples = 0; // rows of the loop in the table (tools/plots/thornton_loop.py)
-  double tol_reference = 0, tol_angle = 0, tol_spin = 0, tol_ratio = 0, tol_normal = 0,
-         tol_rigid = 0, tol_energy = 0, tol_psi2 = 0, tol_omega = 0, tol_loop_force = 0,
-         tol_loop_displacement = 0;
+  oblique::PlaneTolerances tol;
+  double tol_psi2 = 0, tol_omega = 0, tol_loop_force = 0, tol_loop_displacement = 0;
 };
 
 // The reference history's value at time t (linear between its samples, which include every
@@ -125,13 +124,7 @@ public:
     u.e_n = c_.restitution(v, "e_n");
     const double steps = c_.positive(v, "time_step.steps_per_contact");
     u.reference_steps = c_.positive(v, "reference_steps_per_scale");
-    u.tol_reference = c_.tolerance(v, "reference_convergence");
-    u.tol_angle = c_.tolerance(v, "rebound_angle_deg");
-    u.tol_spin = c_.tolerance(v, "spin_over_speed");
-    u.tol_ratio = c_.tolerance(v, "tangential_restitution");
-    u.tol_normal = c_.tolerance(v, "normal_restitution");
-    u.tol_rigid = c_.tolerance(v, "rigid_tangential_over_speed");
-    u.tol_energy = c_.tolerance(v, "energy_relative");
+    u.tol = oblique::read_plane_tolerances(c_, v);
     u.tol_psi2 = c_.tolerance(v, "psi2");
     u.tol_omega = c_.tolerance(v, "omega");
     u.tol_loop_force = c_.tolerance(v, "loop_force_in_step_changes");
@@ -289,7 +282,7 @@ private:
         oblique::integrate_references(im, u.reference_steps, u.loop ? &history : nullptr);
     const auto& ref = refs.fine;
     const double v = u.speed, r = u.radius;
-    result.checks.push_back(oblique::reference_change_over_speed(refs, v, r, u.tol_reference));
+    result.checks.push_back(oblique::reference_change_over_speed(refs, v, r, u.tol.reference));
 
     // Thornton's normalised variables, with e the integration's v_n' / v_n (e_n for the linear
     // law; damped Hertz's restitution is close to e_n) and the full radius in the slip.
@@ -313,20 +306,20 @@ private:
     result.checks.push_back(within("Omega (rebound spin) vs the fine integration", omega, omega_ref,
                                    u.tol_omega, "row 3"));
     result.checks.push_back(within("rebound angle of the centre (deg) vs the fine integration",
-                                   o.centre_angle, ref_centre, u.tol_angle, "row 4"));
+                                   o.centre_angle, ref_centre, u.tol.angle, "row 4"));
     result.checks.push_back(within("rebound angle of the contact point (deg) vs the integration",
-                                   o.contact_point_angle, ref_contact, u.tol_angle, "row 5"));
+                                   o.contact_point_angle, ref_contact, u.tol.angle, "row 5"));
     result.checks.push_back(within("spin r w' / v vs the fine integration", r * o.w1 / v,
-                                   r * ref.w1 / v, u.tol_spin, "row 6"));
+                                   r * ref.w1 / v, u.tol.spin, "row 6"));
     result.checks.push_back(within("tangential restitution v_t' / v_t vs the fine integration",
-                                   o.v_t / im.in.v_t, ref.v_t / im.in.v_t, u.tol_ratio, "row 7"));
+                                   o.v_t / im.in.v_t, ref.v_t / im.in.v_t, u.tol.ratio, "row 7"));
     result.checks.push_back(within("normal restitution v_n' / v_n vs the fine integration",
-                                   o.v_n / im.in.v_n, ref.v_n / im.in.v_n, u.tol_normal, "row 8"));
+                                   o.v_n / im.in.v_n, ref.v_n / im.in.v_n, u.tol.normal, "row 8"));
     // Mindlin's stiffness on the whole displacement gains energy while loading (doc/physics.md
     // section 10), so the loss is compared with the integration's, not with zero.
     result.checks.push_back(within(
         "energy after / before - 1 vs the fine integration", o.energy_out / o.energy_in - 1.0,
-        ref.energy_out / ref.energy_in - 1.0, u.tol_energy, "the same contact, the same loss"));
+        ref.energy_out / ref.energy_in - 1.0, u.tol.energy, "the same contact, the same loss"));
 
     result.table.rows.push_back(
         {double(kReferenceModes), double(ref.mode_changes), ref.sticks_first ? 1.0 : 0.0, 0.0});
@@ -341,9 +334,9 @@ private:
       row(kRigidTangential, o.v_t / v, vt_rigid / v);
       row(kRigidOmega, omega, 5.0);
       result.checks.push_back(within("sliding throughout: v_t' / v vs rigid-body theory", o.v_t / v,
-                                     vt_rigid / v, u.tol_rigid, "row 9"));
+                                     vt_rigid / v, u.tol.rigid, "row 9"));
       result.checks.push_back(within("sliding throughout: the reference's v_t' vs rigid theory",
-                                     ref.v_t / v, rigid.v_t / v, u.tol_reference,
+                                     ref.v_t / v, rigid.v_t / v, u.tol.reference,
                                      "the two references agree"));
       // Omega between 5 (1 - delta_max / (2 r)) and 5 (the lever is r - delta/2), psi2 then
       // psi1 - 2 - Omega: the same band shifted.

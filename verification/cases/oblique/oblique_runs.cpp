@@ -27,14 +27,17 @@ double read_theta(const CaseConfig& c, const Point& point, bool head_on_allowed)
 }
 
 PlaneTolerances read_plane_tolerances(const CaseConfig& c, const std::string& v) {
-  PlaneTolerances t;
-  t.reference = c.tolerance(v, "reference_convergence");
-  t.angle = c.tolerance(v, "rebound_angle_deg");
-  t.spin = c.tolerance(v, "spin_over_speed");
-  t.ratio = c.tolerance(v, "tangential_restitution");
-  t.normal = c.tolerance(v, "normal_restitution");
-  t.rigid = c.tolerance(v, "rigid_tangential_over_speed");
-  t.energy = c.tolerance(v, "energy_relative");
+  using T = PlaneTolerances;
+  const std::pair<double T::*, const char*> keys[] = {{&T::reference, "reference_convergence"},
+                                                      {&T::angle, "rebound_angle_deg"},
+                                                      {&T::spin, "spin_over_speed"},
+                                                      {&T::ratio, "tangential_restitution"},
+                                                      {&T::normal, "normal_restitution"},
+                                                      {&T::rigid, "rigid_tangential_over_speed"},
+                                                      {&T::energy, "energy_relative"}};
+  T t;
+  for (const auto& [member, key] : keys)
+    t.*member = c.tolerance(v, key);
   return t;
 }
 

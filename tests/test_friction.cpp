@@ -5,6 +5,7 @@
 // (MFIX DEM04), sliding-throughout oblique impacts, rolling without slip, the conservation of
 // momentum and angular momentum, energy that never grows, walls as infinitely heavy spheres, and
 // the three neighbour searches giving the same trajectory to the last bit.
+#include "analytic/oblique_impact.hpp"
 #include "contact/tangential.hpp"
 #include "io/scene_yaml.hpp"
 #include "scene/contact_models.hpp"
@@ -607,17 +608,185 @@ end_time: 0.01
   EXPECT_EQ(ok.contact.tangential.damping, 0.25);
 }
 
-TEST(Friction, EventRk4IsRefusedWithFrictionUntilItCarriesHistory) {
+TEST(Friction, EventRk4IsRefusedWithRollingResistanceOnly) {
+  // event_rk4 carries the tangential history (below); a rolling law's is not carried, so a
+  // scene with one is refused naming the integrator, and one without is accepted.
   Scene s = sphere_on_wall(Vec3::UnitZ(), 9.81, "linear", 0.5, 1.0, EndOfContact::Pull);
   s.particles = {{Vec3(0, 0, 0.01), Vec3::Zero(), 2.5e-3, 0}};
   s.integrator = IntegratorKind::EventRk4;
   s.time_step.value = 1e-6;
   s.end_time = 1e-3;
-  try {
-    compose(s);
-    ADD_FAILURE() << "event_rk4 with friction was accepted";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.key(), "integrator");
+  EXPECT_NO_THROW(compose(s));
+  for (RollingLaw law : {RollingLaw::ConstantTorque, RollingLaw::Epsd}) {
+    s.contact.rolling.law = law;
+    s.contact.rolling.friction = 0.1;
+    try {
+      compose(s);
+      ADD_FAILURE() << "event_rk4 with rolling resistance was accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.key(), "integrator");
+      EXPECT_NE(std::string(e.what()).find("rolling"), std::string::npos) << e.what();
+    }
+  }
+}
+
+// --- event_rk4 with friction: the history as part of its ODE state --------------------------
+
+TEST(EventRk4Friction, SlipThenRollIsExactWhileSlidingAndRollsAtTheClosedFormsSpeed) {
+  // DEM04's closed form (SlipThenRollOnAFloorOfAnyOrientation above), with what the continuous
+  // law adds at first touch: the spring starts from xi = 0, so the contact sticks until
+  // k_t u0 t* = mu m g (t* = 2.1e-8 s here) while its force ramps up, which leaves the sphere
+  // dv = mu g t* / 2 = 4.03e-8 m/s faster, and spun 2.5 l dv / r^2 less, than the closed form
+  // that slides from t = 0 (a staged scheme's first step, k_t u0 dt >> mu m g, slides at once).
+  // After it the forces are constant and RK4 integrates them exactly: limits of rounding
+  // (1e-11 m/s, 1e-11 / r rad/s over ~900 steps). After the slip -> stick switch (an event) the
+  // centre's speed swings about the rolling speed within the sticking bound mu g / omega_t:
+  // measured at the step ends, 60 per sticking period, its centre 0.005 of the bound from
+  // u_roll and its half range 0.9915 of the bound (limits 0.01 and 0.98 to 1.01).
+  const Vec3 n = Vec3(0.3, -0.5, 0.8).normalized();
+  const double g = 9.81, u0 = 0.1, mu = 0.4, r = 5e-4, rho = 1e4, k = 1e4;
+  const double m = rho * 4.0 / 3.0 * kPi * r * r * r;
+  const double delta = m * g / k, l = r - 0.5 * delta, lam = l * l / (r * r);
+  const double ts = u0 / (mu * g * (1.0 + 2.5 * lam));
+  const double omega_t = std::sqrt(3.5 * k / m), dv_stick = mu * g / omega_t;
+  const double u_roll = 2.5 * lam / (1.0 + 2.5 * lam) * u0;
+  const Vec3 t = tangent_of(n);
+  const double t_star = mu * m * g / (k * u0), dv_ramp = 0.5 * mu * g * t_star;
+  Scene s = sphere_on_wall(n, g, "linear", mu, 1.0, EndOfContact::Pull);
+  s.materials[0].density = rho;
+  s.contact.k_n = k;
+  s.contact.tangential.k_t_ratio = 1.0;
+  s.integrator = IntegratorKind::EventRk4;
+  s.particles = {{(r - delta) * n, u0 * t, r, 0}};
+  s.time_step.value = 1e-5; // 2 pi / omega_t = 6e-4 s: some 60 steps per sticking period
+  s.end_time = 3.0 * ts;
+  Simulation sim = compose(s);
+  double worst_slide_v = 0.0, worst_slide_w = 0.0, v_max = -1.0, v_min = 1.0;
+  std::visit(
+      [&](auto& e) {
+        e.run(s.end_time, [&](const auto& eng) {
+          const Vec3 v = eng.particles().velocity[0], w = eng.particles().angular_velocity[0];
+          const double time = eng.time();
+          if (time < ts) {
+            worst_slide_v =
+                std::max(worst_slide_v, std::abs(v.dot(t) - (u0 - mu * g * time + dv_ramp)));
+            worst_slide_w =
+                std::max(worst_slide_w, std::abs(w.dot(n.cross(t)) -
+                                                 2.5 * l * (mu * g * time - dv_ramp) / (r * r)));
+          } else {
+            v_max = std::max(v_max, v.dot(t));
+            v_min = std::min(v_min, v.dot(t));
+          }
+          return true;
+        });
+      },
+      sim);
+  EXPECT_LT(worst_slide_v, 1e-11);
+  EXPECT_LT(worst_slide_w, 1e-11 / r);
+  EXPECT_NEAR(0.5 * (v_max + v_min), u_roll, 1e-2 * dv_stick);
+  EXPECT_GT(0.5 * (v_max - v_min), 0.98 * dv_stick);
+  EXPECT_LT(0.5 * (v_max - v_min), 1.01 * dv_stick);
+}
+
+TEST(EventRk4Friction, ObliqueImpactThatSlidesThroughoutIsTheRigidClosedForm) {
+  // Sliding throughout, v_t' = v_t - mu (1 + e) v_n and w' = 5/2 mu (1 + e) v_n / r times the
+  // mean lever (ObliqueImpactThatSlidesThroughoutFollowsRigidBodyTheory). With pull the Coulomb
+  // bound's impulse is the spring's, which equals the normal impulse once the contact's start
+  // and end are located: event_rk4 at t_c / 300 (4e-7 s) meets it to 1e-9 of mu (1 + e) v_n,
+  // where the staged schemes need t_c / 30,000 for their 2 eta v_n dt allowance.
+  const double mu = 0.1, theta = 60.0 * kPi / 180.0, e_n = 0.5;
+  Scene s = oblique_impact("linear", theta, mu, e_n, EndOfContact::Pull);
+  s.integrator = IntegratorKind::EventRk4;
+  const Vec3 n = s.walls[0].normal, t = tangent_of(n);
+  const double vn = -s.particles[0].velocity.dot(n), vt = s.particles[0].velocity.dot(t);
+  const Outcome o = run_scene(s);
+  const Vec3 v = o.p.velocity[0];
+  ASSERT_GT(v.dot(n), 0.0) << "the impact has ended";
+  const double e = v.dot(n) / vn;
+  const double dvt_rigid = mu * (1.0 + e) * vn;
+  EXPECT_NEAR(vt - v.dot(t), dvt_rigid, 1e-9 * dvt_rigid);
+  const double w_rigid = 2.5 * (vt - v.dot(t)) / o.p.radius[0];
+  const double w = o.p.angular_velocity[0].dot(n.cross(t));
+  EXPECT_LT(w, w_rigid);
+  EXPECT_GT(w, w_rigid * (1.0 - 0.012));
+}
+
+namespace {
+
+// The oblique impact of oblique_impact() on its wall, run by event_rk4 at t_c / steps: the
+// sphere's tangential velocity and spin after it.
+struct Rebound {
+  double v_t, w;
+};
+Rebound event_rk4_rebound(double theta, double mu, double steps) {
+  Scene s = oblique_impact("linear", theta, mu, 1.0, EndOfContact::Pull);
+  s.integrator = IntegratorKind::EventRk4;
+  const double m = 2500.0 * 4.0 / 3.0 * kPi * std::pow(2.5e-3, 3);
+  const double t_c = kPi * std::sqrt(m / s.contact.k_n);
+  s.time_step.value = t_c / steps;
+  s.end_time = 3.0 * t_c;
+  const Vec3 n = s.walls[0].normal, t = tangent_of(n);
+  const Outcome o = run_scene(s);
+  return {o.p.velocity[0].dot(t), o.p.angular_velocity[0].dot(n.cross(t))};
+}
+
+} // namespace
+
+TEST(EventRk4Friction, ObliqueImpactThatSticksConvergesToTheRk4ReferenceAtFourthOrder) {
+  // At 20 degrees and mu = 0.3 the contact sticks at first touch (tan theta < 3.5 mu) and slips
+  // once near the end, when the normal force has fallen below k_t |xi| / mu: a stick -> slip
+  // switch inside the contact, and a slip phase the contact ends in. The reference is the
+  // independent fine RK4 of the same contact (analytic/oblique_impact.hpp, 20,000 steps per
+  // t_c, its own error below 1e-13 of v). event_rk4 at t_c / 25 ... t_c / 200: the error of v_t
+  // and w falls as the step's 4th power (the observed order over the two finer halvings, 3.5 at
+  // least), so the switch, located by bisection like a contact's start, costs no order.
+  const double theta = 20.0 * kPi / 180.0, mu = 0.3, v = 3.9, r = 2.5e-3;
+  const double m = 2500.0 * 4.0 / 3.0 * kPi * r * r * r;
+  analytic::ObliqueContact c;
+  c.k_n = 1e5;
+  c.k_t = 2.0 / 7.0 * c.k_n;
+  c.e_n = 1.0;
+  c.mu = mu;
+  c.end = EndOfContact::Pull;
+  const analytic::Incidence in{v * std::cos(theta), v * std::sin(theta)};
+  const analytic::ObliqueOutcome ref =
+      analytic::integrate_oblique_impact(c, {m, r}, analytic::wall(), in, 20000);
+  ASSERT_TRUE(ref.sticks_first);
+  ASSERT_GE(ref.mode_changes, 1);
+  std::vector<double> err_v, err_w;
+  for (double steps : {25.0, 50.0, 100.0, 200.0}) {
+    const Rebound b = event_rk4_rebound(theta, mu, steps);
+    err_v.push_back(std::abs(b.v_t - ref.v_t));
+    err_w.push_back(std::abs(std::abs(b.w) - std::abs(ref.w1)));
+    std::printf("t_c/%g: |v_t - ref| %.3e m/s, |w - ref| %.3e rad/s\n", steps, err_v.back(),
+                err_w.back());
+  }
+  for (std::size_t k = 1; k + 1 < err_v.size(); ++k) {
+    EXPECT_GT(std::log2(err_v[k] / err_v[k + 1]), 3.5) << k;
+    EXPECT_GT(std::log2(err_w[k] / err_w[k + 1]), 3.5) << k;
+  }
+}
+
+TEST(EventRk4Friction, TheThreeSearchesGiveTheSameTrajectoryToTheLastBit) {
+  // The frozen contacts' histories are written back to the tables keyed by ids, which survive
+  // every rebuild: under event_rk4 too the three searches agree bit for bit.
+  const auto box = [](NeighborMethod method) {
+    Scene s = frictional_box(method);
+    s.integrator = IntegratorKind::EventRk4;
+    s.end_time = 0.03;
+    return s;
+  };
+  const Outcome ref = run_scene(box(NeighborMethod::AllPairs));
+  int touching = 0;
+  for (int c : ref.p.contacts)
+    touching += c;
+  EXPECT_GT(touching, 4); // spheres on the floor and on each other (measured 6)
+  for (NeighborMethod m : {NeighborMethod::CellList, NeighborMethod::VerletList}) {
+    const Outcome o = run_scene(box(m));
+    for (std::size_t i = 0; i < ref.p.size(); ++i) {
+      ASSERT_EQ(o.p.position[i], ref.p.position[i]) << "particle " << i;
+      ASSERT_EQ(o.p.angular_velocity[i], ref.p.angular_velocity[i]) << "particle " << i;
+    }
   }
 }
 

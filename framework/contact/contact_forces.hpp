@@ -52,8 +52,23 @@ public:
   // does, so forces are smooth in the state; changed() says whether the set of touching contacts
   // at the current state differs from the frozen one (a contact began or ended).
   virtual void freeze(const Particles& p) = 0;
-  void unfreeze() { frozen_ = false; }
+  void unfreeze(const Particles& p) {
+    if (integrator_carries_history_) [[unlikely]]
+      write_back_frozen_history(p);
+    frozen_ = false;
+  }
   virtual bool changed(const Particles& p) const = 0;
+
+  // For event_rk4 with a tangential history (carry_history_in_integrator): the frozen
+  // contacts' tangential displacements, one per list entry, as a first-order pair of the ODE
+  // (value xi, rate v_t) that its RK4 stages advance. While frozen, a stick -> slip or slip ->
+  // stick switch of a contact also counts as changed(); the values are written back to the
+  // ContactHistory tables at the next freeze() and at unfreeze(). An unfrozen evaluation then
+  // advances no history (its step is 0): only the stages do.
+  virtual void carry_history_in_integrator() {}
+  bool integrator_carries_history() const { return integrator_carries_history_; }
+  std::vector<Vec3>* frozen_history() { return &frozen_xi_; }
+  std::vector<Vec3>* frozen_history_rate() { return &frozen_xi_rate_; }
 
   // Energy held by the normal springs of every touching contact at this state, J.
   virtual double normal_contact_energy(const Particles& p) const = 0;
@@ -111,6 +126,7 @@ protected:
   // the state from p, so that the skip test above inlines into the step.
   virtual Vec3 wall_pass(Particles& p, std::size_t i, double& deepest) = 0;
   virtual void prepare_wall_entries(const Particles& p) = 0;
+  virtual void write_back_frozen_history(const Particles&) {}
 
   // A wall as the loops use it: 32 bytes, signed distance = normal . x - offset.
   struct Plane {
@@ -139,6 +155,8 @@ protected:
   std::vector<Vec3> measured_at_;  // particle_acceleration: where each clearance was measured
   std::vector<double> clearance2_; // and its square, m^2 (negative: measure at the next step)
   bool frozen_ = false;
+  bool integrator_carries_history_ = false;
+  std::vector<Vec3> frozen_xi_, frozen_xi_rate_; // by slot: wall entries, then pair entries
   double deepest_wall_overlap_ratio_ = 0.0;
 };
 
@@ -146,6 +164,8 @@ template <class Model> class ContactForces final : public ForceField {
 public:
   using model_type = Model;
   using State = typename Model::State;
+  // Whether event_rk4 can carry this model's history (a tangential law, no rolling one).
+  static constexpr bool kCarries = Model::carries_tangential_history;
 
   // dt: the step, over which a model with history advances it at each evaluation.
   ContactForces(Model pair_model, Model wall_model, std::vector<PlaneWall> walls, Vec3 gravity,
@@ -196,15 +216,34 @@ public:
   }
 
   void freeze(const Particles& p) override {
+    if constexpr (kCarries)
+      if (integrator_carries_history_ && frozen_)
+        write_back_frozen_history(p); // the substep before this one
     // The lists are brought up to date here, since no frozen evaluation touches them.
     if (search_)
       refresh_lists(p);
     touching(p, wall_active_, pair_active_);
     frozen_ = true;
+    if constexpr (kCarries)
+      if (integrator_carries_history_)
+        load_frozen_history(p);
   }
   bool changed(const Particles& p) const override {
     touching(p, wall_now_, pair_now_);
-    return wall_now_ != wall_active_ || pair_now_ != pair_active_;
+    if (wall_now_ != wall_active_ || pair_now_ != pair_active_)
+      return true;
+    if constexpr (kCarries)
+      if (integrator_carries_history_)
+        return mode_changed(p);
+    return false;
+  }
+
+  void carry_history_in_integrator() override {
+    if constexpr (kCarries) {
+      integrator_carries_history_ = true;
+      step_ = dt_;
+      dt_ = 0.0; // unfrozen evaluations advance no history: event_rk4's stages do
+    }
   }
 
   double normal_contact_energy(const Particles& p) const override {
@@ -342,9 +381,199 @@ private:
     return model.template evaluate<false, true>(g, state, dt_);
   }
 
+  [[gnu::always_inline]] ContactResult pair_result(const ContactGeometry& g, State& state,
+                                                   std::size_t k) {
+    if constexpr (kCarries)
+      if (frozen_ && integrator_carries_history_)
+        return frozen_result(pair_model_, g, pair_active_[k], wall_slots_ + k);
+    return result(pair_model_, g, state, frozen_ ? pair_active_[k] : kActs);
+  }
+
+  // --- event_rk4's tangential history (carry_history_in_integrator) ---
+  // A frozen contact's slot in frozen_xi_: its wall entry, or wall_slots_ + its pair entry.
+  // Its mode: frozen_slides_, and while sliding the direction frozen_u_ of the Coulomb force.
+  //
+  // The band around the Coulomb limit inside which a contact's mode is decided by where its
+  // trial force is heading (slide_margin_rate) rather than by which side it is on: a history
+  // reset to the limit has |trial| = mu F_b only up to rounding. A sticking contact's switch to
+  // sliding is located where |trial| = (1 + kCapBand) mu F_b, a relative 1e-10 late.
+  static constexpr double kCapBand = 1e-10;
+
+  // The frozen contact's force: continued normal law, and the tangential force of its mode.
+  ContactResult frozen_result(const Model& model, const ContactGeometry& g, std::uint8_t code,
+                              std::size_t slot) requires kCarries {
+    if (code == kClamped) { // no normal force, so no friction: the history rests
+      frozen_xi_rate_[slot].setZero();
+      return {};
+    }
+    const FrozenTangential f{frozen_xi_[slot], frozen_u_[slot], frozen_slides_[slot] != 0};
+    return model.evaluate_frozen(g, f, frozen_xi_rate_[slot]);
+  }
+
+  // Calls f(slot, wall, entry, i, j or wall index) for every entry of the lists.
+  template <class F> void for_each_entry(const Particles& p, F&& f) const {
+    if (search_) {
+      for (std::size_t k = 0; k < wall_candidates_.size(); ++k)
+        f(k, true, k, wall_candidates_[k].particle, wall_candidates_[k].wall);
+      const HalfList& list = search_->pairs();
+      for (std::size_t i = 0; i + 1 < list.offsets.size(); ++i)
+        for (std::uint32_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k)
+          f(wall_slots_ + k, false, std::size_t{k}, i, std::size_t{list.neighbors[k]});
+    } else {
+      const std::size_t nw = planes_.size();
+      for (std::size_t i = 0; i < p.size(); ++i)
+        for (std::size_t w = 0; w < nw; ++w)
+          f(i * nw + w, true, i * nw + w, i, w);
+    }
+  }
+
+  // The contact's geometry at the state moved by tau along its rates (x + tau v, v + tau a,
+  // w + tau alpha): at tau = 0 the geometry the frozen contact acts with.
+  ContactGeometry moved_geometry(const Particles& p, bool wall, std::size_t i, std::size_t jw,
+                                 double tau) const {
+    const bool rot = rotating(p);
+    const auto spin = [&](std::size_t k) -> Vec3 {
+      return rot ? Vec3(p.angular_velocity[k] + tau * p.angular_acceleration[k]) : Vec3::Zero();
+    };
+    const Vec3 xi = p.position[i] + tau * p.velocity[i];
+    const Vec3 vi = p.velocity[i] + tau * p.acceleration[i];
+    const Vec3 wi = spin(i);
+    ContactGeometry g;
+    if (wall) {
+      const Plane& pl = planes_[jw];
+      g.normal = pl.normal;
+      g.overlap = acting_overlap(overlap(pl, xi, p.radius[i]));
+      g.lever_i = p.radius[i] - 0.5 * g.overlap;
+      g.relative_velocity = vi + wi.cross(-g.lever_i * g.normal);
+      g.pair = wall_pair(p, i);
+      return g;
+    }
+    const std::size_t j = jw;
+    const Vec3 d = xi - (p.position[j] + tau * p.velocity[j]);
+    const double dist = d.norm();
+    g.normal = dist > 0.0 ? Vec3(d / dist) : Vec3::UnitZ();
+    g.overlap = acting_overlap(p.radius[i] + p.radius[j] - dist);
+    g.lever_i = p.radius[i] - 0.5 * g.overlap;
+    g.lever_j = p.radius[j] - 0.5 * g.overlap;
+    g.relative_velocity = vi - (p.velocity[j] + tau * p.acceleration[j]) +
+                          wi.cross(-g.lever_i * g.normal) - spin(j).cross(g.lever_j * g.normal);
+    g.pair = particle_pair(p, i, j);
+    return g;
+  }
+
+  // For a contact sliding along u: the rate of |trial| - mu F_b along the motion, the history
+  // held at the limit and moving as in sticking (xi' = v_t), by a central difference over
+  // +-1e-6 of the step (its rounding error is about 1e-10 of the force over the contact time).
+  // Positive: the trial force leaves the limit's circle, the slide goes on; negative: it falls
+  // inside, the contact sticks (the continuous form of the law's per-step test).
+  double slide_margin_rate(const Particles& p, const Model& model, bool wall, std::size_t i,
+                           std::size_t jw, const Vec3& u) const requires kCarries {
+    const ContactGeometry g0 = moved_geometry(p, wall, i, jw, 0.0);
+    const auto t0 = model.trial(g0, Vec3::Zero());
+    const Vec3 held = history_holding(t0.springs, t0.cap * into_tangent_plane(u, g0.normal), t0.vt);
+    const double tau = 1e-6 * step_;
+    const auto margin = [&](double s) {
+      const auto t = model.trial(moved_geometry(p, wall, i, jw, s), held + s * t0.vt);
+      return t.force.norm() - t.cap;
+    };
+    return (margin(tau) - margin(-tau)) / (2.0 * tau);
+  }
+
+  // At freeze(): each acting contact's history into frozen_xi_ and its rate, and its mode: it
+  // slides if its trial force exceeds the limit (the history is then reset to the limit's), or
+  // is at the limit and heading out; otherwise it sticks. Contacts no longer touching end.
+  void load_frozen_history(const Particles& p) requires kCarries {
+    wall_slots_ = search_ ? wall_candidates_.size() : p.size() * planes_.size();
+    const std::size_t slots = wall_slots_ + (search_ ? search_->pairs().neighbors.size() : 0);
+    frozen_xi_.assign(slots, Vec3::Zero());
+    frozen_xi_rate_.assign(slots, Vec3::Zero());
+    frozen_u_.assign(slots, Vec3::Zero());
+    frozen_slides_.assign(slots, 0);
+    for_each_entry(
+        p, [&](std::size_t slot, bool wall, std::size_t entry, std::size_t i, std::size_t jw) {
+          ContactHistory<State>& h = wall ? wall_history_ : pair_history_;
+          const std::uint8_t code = wall ? wall_active_[entry] : pair_active_[entry];
+          if (code == kApart) {
+            h.end(entry);
+            return;
+          }
+          Vec3 xi = h.begin(entry).tangential.xi;
+          if (code == kActs) {
+            const Model& model = wall ? wall_model_ : pair_model_;
+            const auto t = model.trial(moved_geometry(p, wall, i, jw, 0.0), xi);
+            xi = t.xi;
+            const double f = t.force.norm();
+            const Vec3 u = f > 0.0 ? Vec3(t.force / f) : Vec3::Zero();
+            bool slides = f > t.cap * (1.0 + kCapBand);
+            if (!slides && f > 0.0 && f >= t.cap * (1.0 - kCapBand))
+              slides = slide_margin_rate(p, model, wall, i, jw, u) > 0.0;
+            if (slides) {
+              xi = history_holding(t.springs, t.cap * u, t.vt);
+              frozen_u_[slot] = u;
+              frozen_slides_[slot] = 1;
+            }
+            frozen_xi_rate_[slot] = t.vt;
+          }
+          frozen_xi_[slot] = xi;
+        });
+  }
+
+  // Whether an acting frozen contact has switched: a sticking one's trial force past the limit,
+  // a sliding one's heading inside it.
+  bool mode_changed(const Particles& p) const requires kCarries {
+    bool any = false;
+    for_each_entry(
+        p, [&](std::size_t slot, bool wall, std::size_t entry, std::size_t i, std::size_t jw) {
+          if (any || (wall ? wall_active_[entry] : pair_active_[entry]) != kActs)
+            return;
+          const Model& model = wall ? wall_model_ : pair_model_;
+          if (frozen_slides_[slot]) {
+            any = slide_margin_rate(p, model, wall, i, jw, frozen_u_[slot]) < 0.0;
+          } else {
+            const auto t = model.trial(moved_geometry(p, wall, i, jw, 0.0), frozen_xi_[slot]);
+            any = t.force.norm() > t.cap * (1.0 + kCapBand);
+          }
+        });
+    return any;
+  }
+
+  // The frozen histories back into the tables: a sticking contact's displacement (in its
+  // tangent plane), a sliding one's reset to the limit along the direction its trial force has
+  // reached (in a plane the slide's direction, which turns only where it would in 3D, is so
+  // updated once per substep).
+  void write_back_frozen_history(const Particles& p) override {
+    if constexpr (kCarries) {
+      for_each_entry(
+          p, [&](std::size_t slot, bool wall, std::size_t entry, std::size_t i, std::size_t jw) {
+            const std::uint8_t code = wall ? wall_active_[entry] : pair_active_[entry];
+            if (code == kApart)
+              return;
+            Vec3 xi = frozen_xi_[slot];
+            if (code == kActs) {
+              const Model& model = wall ? wall_model_ : pair_model_;
+              const ContactGeometry g = moved_geometry(p, wall, i, jw, 0.0);
+              const auto t = model.trial(g, xi);
+              xi = t.xi;
+              if (frozen_slides_[slot]) {
+                const double f = t.force.norm();
+                const Vec3 u =
+                    f > 0.0 ? Vec3(t.force / f) : into_tangent_plane(frozen_u_[slot], g.normal);
+                xi = history_holding(t.springs, t.cap * u, t.vt);
+              }
+            }
+            (wall ? wall_history_ : pair_history_).begin(entry).tangential.xi = xi;
+          });
+    } else {
+      (void)p;
+    }
+  }
+
   ContactResult wall_result(const Particles& p, std::size_t i, std::size_t w, double delta,
                             std::size_t entry) {
     const ContactGeometry g = wall_geometry(p, i, planes_[w], delta);
+    if constexpr (kCarries)
+      if (frozen_ && integrator_carries_history_)
+        return frozen_result(wall_model_, g, wall_active_[entry], entry);
     State scratch{};
     State& state = history_of(wall_history_, entry, scratch);
     return result(wall_model_, g, state, frozen_ ? wall_active_[entry] : kActs);
@@ -541,7 +770,7 @@ private:
           pair_geometry(p, i, j, d, dist, frozen_ ? acting_overlap(reach - dist) : reach - dist);
       State scratch{};
       State& state = history_of(pair_history_, k, scratch);
-      const ContactResult c = result(pair_model_, g, state, frozen_ ? pair_active_[k] : kActs);
+      const ContactResult c = pair_result(g, state, k);
       p.force[i] += c.force;
       ++p.contacts[i];
       if (rot)
@@ -599,7 +828,13 @@ private:
   std::vector<std::vector<Ghost>> ghosts_;
   std::vector<Ghost> unused_ghosts_;
   ContactHistory<State> pair_history_, wall_history_;
-  std::vector<std::uint8_t> wall_active_, pair_active_;   // the frozen set
+  std::vector<std::uint8_t> wall_active_, pair_active_; // the frozen set
+  // event_rk4's carried history: the step (dt_ is then 0), the slots of wall entries, and each
+  // frozen contact's slide direction and mode.
+  double step_ = 0.0;
+  std::size_t wall_slots_ = 0;
+  std::vector<Vec3> frozen_u_;
+  std::vector<std::uint8_t> frozen_slides_;
   mutable std::vector<std::uint8_t> wall_now_, pair_now_; // scratch for changed()
 };
 

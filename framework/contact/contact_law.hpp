@@ -12,6 +12,7 @@
 #include "base/particles.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <concepts>
 #include <type_traits>
 
@@ -116,6 +117,55 @@ struct NoTangential {
 };
 using NoRolling = NoTangential;
 
+// A tangential law at one contact geometry: its spring and dashpot, and its friction coefficient.
+struct SpringDashpot {
+  double k_t = 0.0;   // N/m
+  double eta_t = 0.0; // N s/m
+  double mu = 0.0;
+};
+
+// The relative velocity at the contact point in the tangent plane.
+inline Vec3 tangential_velocity(const ContactGeometry& g) {
+  return g.relative_velocity - g.relative_velocity.dot(g.normal) * g.normal;
+}
+// The history carried into the current tangent plane: projected, and rescaled to its length.
+inline Vec3 into_tangent_plane(Vec3 xi, const Vec3& n) {
+  if (const double len2 = xi.squaredNorm(); len2 > 0.0) {
+    xi -= xi.dot(n) * n;
+    if (const double in_plane2 = xi.squaredNorm(); in_plane2 > 0.0)
+      xi *= std::sqrt(len2 / in_plane2);
+  }
+  return xi;
+}
+
+// What event_rk4 integrates of a frozen contact (doc/physics.md section 3): the displacement xi
+// is a state whose rate is the tangential velocity, and the contact keeps its mode (stick or
+// slide) between events. Sticking, the force is the spring and dashpot without the Coulomb
+// limit (continued past it until the event is located); sliding, it is the limit along the
+// direction u (unit, in the tangent plane) the slide started with.
+struct FrozenTangential {
+  Vec3 xi = Vec3::Zero();
+  Vec3 u = Vec3::Zero();
+  bool slides = false;
+};
+
+// The torques of a tangential force ft at the contact point: both -lever (n x F_t).
+inline void add_tangential_force(const ContactGeometry& g, const Vec3& ft, ContactResult& out) {
+  out.force += ft;
+  const Vec3 nxf = g.normal.cross(ft);
+  out.torque_i -= g.lever_i * nxf;
+  out.torque_j -= g.lever_j * nxf;
+}
+
+// The trial force -k_t xi - eta_t v_t of a history xi (already in the tangent plane).
+inline Vec3 trial_force(const SpringDashpot& s, const Vec3& xi, const Vec3& vt) {
+  return -s.k_t * xi - s.eta_t * vt;
+}
+// The history that makes spring + dashpot equal the force ft (the reset at the Coulomb limit).
+inline Vec3 history_holding(const SpringDashpot& s, const Vec3& ft, const Vec3& vt) {
+  return s.k_t > 0.0 ? Vec3(-(ft + s.eta_t * vt) / s.k_t) : Vec3::Zero();
+}
+
 // A contact model: one normal, one tangential and one rolling law. Its State is the history of
 // one contact; a frictionless model's is empty and carries no table.
 template <NormalContactLaw Normal, TangentialContactLaw Tangential = NoTangential,
@@ -177,6 +227,53 @@ struct ContactModel {
         rolling.template add<kEnergies>(g, bound, state.rolling, dt, out);
     }
     (void)state, (void)dt;
+    return out;
+  }
+
+  // What event_rk4 carries of a contact's history: a tangential law with a state that says its
+  // spring and dashpot (springs()); a rolling law's is not carried, and compose refuses
+  // event_rk4 with one.
+  static constexpr bool carries_tangential_history =
+      Tangential::has_state && !has_rolling &&
+      requires(const Tangential& t, const ContactGeometry& g) {
+    { t.springs(g) } -> std::same_as<SpringDashpot>;
+  };
+
+  // The Coulomb limit and the trial force of a frozen contact at geometry g with history xi,
+  // the normal force continued as a frozen contact that acts has it.
+  struct Trial {
+    Vec3 force; // -k_t xi - eta_t v_t, xi taken into the tangent plane
+    double cap; // mu F_b, N
+    Vec3 xi;    // xi in the tangent plane
+    Vec3 vt;    // the tangential velocity
+    SpringDashpot springs;
+  };
+  Trial trial(const ContactGeometry& g, const Vec3& xi) const requires carries_tangential_history {
+    const double fn = normal.unclamped_force(g.overlap, g.normal_rate(), g.pair);
+    const SpringDashpot s = tangential.springs(g);
+    const Vec3 in_plane = into_tangent_plane(xi, g.normal);
+    const Vec3 vt = tangential_velocity(g);
+    return {trial_force(s, in_plane, vt), s.mu * friction_bound(g, fn), in_plane, vt, s};
+  }
+
+  // A frozen contact that acts, for event_rk4: the normal force continued (kContinued), and the
+  // tangential force of its mode (FrozenTangential); xi_rate receives the rate of its history.
+  ContactResult evaluate_frozen(const ContactGeometry& g, const FrozenTangential& f,
+                                Vec3& xi_rate) const requires carries_tangential_history {
+    ContactResult out;
+    const double fn = normal.unclamped_force(g.overlap, g.normal_rate(), g.pair);
+    out.force = fn * g.normal;
+    const SpringDashpot s = tangential.springs(g);
+    const Vec3 vt = tangential_velocity(g);
+    xi_rate = vt;
+    Vec3 ft;
+    if (f.slides) {
+      const Vec3 u = into_tangent_plane(f.u, g.normal);
+      ft = s.mu * friction_bound(g, fn) * u;
+    } else {
+      ft = trial_force(s, into_tangent_plane(f.xi, g.normal), vt);
+    }
+    add_tangential_force(g, ft, out);
     return out;
   }
 

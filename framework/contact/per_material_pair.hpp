@@ -90,6 +90,7 @@ public:
            ContactResult& out) const {
     of(g.pair).template add<kEnergies>(g, bound, state, dt, out);
   }
+  auto springs(const ContactGeometry& g) const { return of(g.pair).springs(g); }
   double frequency_ratio(const PairProperties& pp) const { return of(pp).frequency_ratio(pp); }
   bool operator==(const PerMaterialPairTangential&) const = default;
 };

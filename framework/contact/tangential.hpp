@@ -28,13 +28,8 @@ template <bool kEnergies>
 bool coulomb_spring_dashpot(const ContactGeometry& g, double k_t, double eta_t, double mu,
                             double bound, TangentialHistory& h, double dt, ContactResult& out) {
   const Vec3& n = g.normal;
-  const Vec3 vt = g.relative_velocity - g.relative_velocity.dot(n) * n;
-  Vec3 xi = h.xi;
-  if (const double len2 = xi.squaredNorm(); len2 > 0.0) {
-    xi -= xi.dot(n) * n;
-    if (const double in_plane2 = xi.squaredNorm(); in_plane2 > 0.0)
-      xi *= std::sqrt(len2 / in_plane2);
-  }
+  const Vec3 vt = tangential_velocity(g);
+  Vec3 xi = into_tangent_plane(h.xi, n);
   xi += vt * dt;
   Vec3 ft = -k_t * xi - eta_t * vt;
   const double cap = mu * bound;
@@ -84,6 +79,9 @@ struct LinearTangential {
   // The sticking contact is an oscillator of the tangential displacement: for solid spheres
   // (I = 2/5 m r^2, lever <= r) omega_t^2 = k_t (1/m* + r_i^2/I_i + r_j^2/I_j) <= 3.5 k_t / m*
   // for any two spheres and against a wall, so omega_t / omega_n <= sqrt(3.5 k_t / k_n).
+  SpringDashpot springs(const ContactGeometry& g) const {
+    return {k_t, eta_per_sqrt_m * std::sqrt(g.pair.m_eff), mu};
+  }
   double frequency_ratio(const PairProperties&) const { return std::sqrt(3.5 * kt_over_kn); }
 };
 static_assert(TangentialContactLaw<LinearTangential>);
@@ -114,6 +112,12 @@ struct MindlinTangential {
     const double eta_t = damping_factor * std::sqrt(k_t * g.pair.m_eff);
     coulomb_spring_dashpot<kEnergies>(g, k_t, eta_t, mu, bound, s, dt, out);
   }
+  // No contact area (overlap <= 0, a frozen contact continued past its end): no spring, no
+  // dashpot, as add() has.
+  SpringDashpot springs(const ContactGeometry& g) const {
+    const double k_t = 8.0 * gstar * std::sqrt(g.pair.r_eff * std::max(g.overlap, 0.0));
+    return {k_t, k_t > 0.0 ? damping_factor * std::sqrt(k_t * g.pair.m_eff) : 0.0, mu};
+  }
   double frequency_ratio(const PairProperties&) const { return std::sqrt(3.5 * kt_over_kn); }
 };
 static_assert(TangentialContactLaw<MindlinTangential>);
@@ -125,7 +129,6 @@ inline double effective_shear_modulus(double e1, double nu1, double e2, double n
   };
   return 1.0 / (term(e1, nu1) + term(e2, nu2));
 }
-
 
 // Rolling resistance (Ai, Chen, Rotter and Ooi 2011): a torque against the relative rolling
 // of the two bodies, w_r = w_i - w_j without its twisting part along n, as a couple (i gets M,

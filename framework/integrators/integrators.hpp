@@ -175,46 +175,75 @@ struct EventRk4 {
     std::vector<Vec3> y0, r0, k, sum;
   };
   std::array<Buffers, 3> buf;
+  Buffers history_buf; // the frozen contacts' tangential history, where the system carries it
   // The buffers are scratch, filled afresh at every substep: nothing carries over.
   IntegratorHistory history() const { return {}; }
   void restore_history(const IntegratorHistory& h) { expect_no_history(name, h); }
 
   // One RK4 substep of length h over the N first-order pairs. N is a compile-time count (2:
   // translation; 3: with rotation), so each particle's pairs are handled in one loop.
-  template <std::size_t N, class System> void rk4(OdeState& ode, double h, System& sys) {
+  // H: the system carries the frozen contacts' tangential history, one more pair `hist` of
+  // its own length (one entry per contact), advanced by the same stages.
+  template <std::size_t N, bool H, class System>
+  void rk4(OdeState& ode, const OdePair& hist, double h, System& sys) {
     const std::size_t n = ode[0].value->size();
+    Buffers& hb = history_buf;
     // k1 from the rates already at the start state.
     for (std::size_t b = 0; b < N; ++b) {
       buf[b].k = *ode[b].rate;
       buf[b].sum = buf[b].k;
+    }
+    if constexpr (H) {
+      hb.k = *hist.rate;
+      hb.sum = hb.k;
     }
     const double c[3] = {0.5 * h, 0.5 * h, h}, w[3] = {2.0, 2.0, 1.0};
     for (int s = 0; s < 3; ++s) {
       for (std::size_t i = 0; i < n; ++i)
         for (std::size_t b = 0; b < N; ++b)
           (*ode[b].value)[i] = buf[b].y0[i] + c[s] * buf[b].k[i];
+      if constexpr (H)
+        for (std::size_t i = 0; i < hb.y0.size(); ++i)
+          (*hist.value)[i] = hb.y0[i] + c[s] * hb.k[i];
       sys();
       for (std::size_t i = 0; i < n; ++i)
         for (std::size_t b = 0; b < N; ++b) {
           buf[b].k[i] = (*ode[b].rate)[i];
           buf[b].sum[i] += w[s] * buf[b].k[i];
         }
+      if constexpr (H)
+        for (std::size_t i = 0; i < hb.y0.size(); ++i) {
+          hb.k[i] = (*hist.rate)[i];
+          hb.sum[i] += w[s] * hb.k[i];
+        }
     }
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t b = 0; b < N; ++b)
         (*ode[b].value)[i] = buf[b].y0[i] + h / 6.0 * buf[b].sum[i];
+    if constexpr (H)
+      for (std::size_t i = 0; i < hb.y0.size(); ++i)
+        (*hist.value)[i] = hb.y0[i] + h / 6.0 * hb.sum[i];
     sys(); // rates at the end state (still frozen)
   }
 
   template <class System> void step(Particles& p, double dt, int /*threads*/, System&& sys) {
     OdeState ode = ode_pairs(p);
+    if constexpr (requires { sys.carries_history(); })
+      if (sys.carries_history()) {
+        if (ode.size() == 3)
+          step_with<3, true>(ode, dt, sys);
+        else
+          step_with<2, true>(ode, dt, sys);
+        return;
+      }
     if (ode.size() == 3)
-      step_with<3>(ode, dt, sys);
+      step_with<3, false>(ode, dt, sys);
     else
-      step_with<2>(ode, dt, sys);
+      step_with<2, false>(ode, dt, sys);
   }
 
-  template <std::size_t N, class System> void step_with(OdeState& ode, double dt, System& sys) {
+  template <std::size_t N, bool H, class System>
+  void step_with(OdeState& ode, double dt, System& sys) {
     double remaining = dt;
     bool first = true, settled = false;
     while (remaining > 0.0) {
@@ -229,14 +258,24 @@ struct EventRk4 {
         if (!ode[b].rate_is_a_value)
           buf[b].r0 = *ode[b].rate;
       }
+      OdePair hist{};
+      if constexpr (H) {
+        hist = sys.history();
+        history_buf.y0 = *hist.value;
+        history_buf.r0 = *hist.rate;
+      }
       const auto restart = [&] {
         for (std::size_t b = 0; b < N; ++b) {
           *ode[b].value = buf[b].y0;
           if (!ode[b].rate_is_a_value)
             *ode[b].rate = buf[b].r0;
         }
+        if constexpr (H) {
+          *hist.value = history_buf.y0;
+          *hist.rate = history_buf.r0;
+        }
       };
-      rk4<N>(ode, remaining, sys);
+      rk4<N, H>(ode, hist, remaining, sys);
       if (!sys.changed()) {
         settled = true; // the frozen set is the touching set at the end: rates agree
         break;
@@ -245,11 +284,11 @@ struct EventRk4 {
       while (hi - lo > 1e-13 * dt) {
         const double mid = 0.5 * (lo + hi);
         restart();
-        rk4<N>(ode, mid, sys);
+        rk4<N, H>(ode, hist, mid, sys);
         (sys.changed() ? hi : lo) = mid;
       }
       restart();
-      rk4<N>(ode, hi, sys); // just past the event, the old set continued across it
+      rk4<N, H>(ode, hist, hi, sys); // just past the event, the old set continued across it
       remaining -= hi;
       if (remaining <= 1e-13 * dt)
         break;

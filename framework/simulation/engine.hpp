@@ -57,7 +57,8 @@ public:
   Engine(Particles particles, std::unique_ptr<ForceField> forces, double dt, EngineLimits limits,
          std::optional<UniformGas> gas = std::nullopt)
       : p_(std::move(particles)), forces_(std::move(forces)), gas_(std::move(gas)), dt_(dt),
-        limits_(limits), threads_(forces_->threads()) {
+        limits_(limits), threads_(forces_->threads()),
+        carries_history_(forces_->integrator_carries_history()) {
     for (std::size_t i = 0; i < p_.size(); ++i) {
       const double v_max = limits_.max_travel_per_step * p_.radius[i] / dt_;
       max_speed2_.push_back(v_max * v_max);
@@ -142,8 +143,13 @@ private:
       ++e->evaluations_;
     }
     void freeze() const { e->forces_->freeze(e->p_); }
-    void unfreeze() const { e->forces_->unfreeze(); }
+    void unfreeze() const { e->forces_->unfreeze(e->p_); }
     bool changed() const { return e->forces_->changed(e->p_); }
+    // The frozen contacts' tangential history as one more first-order pair (event_rk4).
+    bool carries_history() const { return e->carries_history_; }
+    OdePair history() const {
+      return {e->forces_->frozen_history(), e->forces_->frozen_history_rate()};
+    }
   };
 
   // What the health checks add up over particles. A NaN or infinity in any velocity makes ke2
@@ -311,6 +317,7 @@ private:
   long evaluations_ = 0;
   EngineLimits limits_;
   int threads_;                    // of every particle loop of this run
+  bool carries_history_;           // event_rk4 integrates the contacts' tangential history
   std::vector<double> max_speed2_; // (max_travel_per_step r / dt)^2 per particle, (m/s)^2
 };
 

@@ -72,10 +72,16 @@ Simulation compose(const Scene& scene) {
   Particles particles = make_particles(scene);
   const double dt = resolve_time_step(scene);
   std::unique_ptr<ForceField> forces = make_force_field(scene, dt);
-  if (forces->has_history() && scene.integrator == IntegratorKind::EventRk4)
-    throw InputError(scene.source, "integrator",
-                     "event_rk4 cannot yet carry contact history across its substeps; choose "
-                     "another integrator for a contact model with history");
+  if (forces->has_history() && scene.integrator == IntegratorKind::EventRk4) {
+    // event_rk4 integrates the tangential displacement with the stages; not the rolling laws'
+    // state (model C's spring, whose limit is another switch) nor model A's torque, whose sign
+    // flips with the rolling direction (a jump it does not locate).
+    if (scene.contact.rolling.law != RollingLaw::None)
+      throw InputError(scene.source, "integrator",
+                       "event_rk4 does not carry rolling resistance (contact.rolling); choose "
+                       "another integrator, or no rolling law");
+    forces->carry_history_in_integrator();
+  }
   if (forces->exerts_torque()) {
     particles.enable_rotation();
     for (std::size_t i = 0; i < scene.particles.size(); ++i)

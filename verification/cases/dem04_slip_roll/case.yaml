@@ -91,4 +91,7 @@ study:
     sticking oscillation's after t_s: its phase error, second order for symplectic Euler and
     velocity Verlet (both symplectic on the oscillator). MFIX's Adams-Bashforth is first order
     here: its error is an O(1) fraction of the oscillation's amplitude at MFIX's step and
-    halves with the step (README). event_rk4 refuses friction (history).
+    halves with the step (README). event_rk4 is not studied here yet: it carries the
+    history since issue 13, but its continuous law sticks for t* = mu m g / (k_t u0) at first
+    touch, an offset from this closed form that does not shrink with the step
+    (tests/test_friction.cpp, EventRk4Friction.SlipThenRoll...).

@@ -368,3 +368,30 @@ end_time: 1.0e-3
                 .find("energy: the energy balance does not include the work of a gas"),
             std::string::npos);
 }
+
+// event_rk4 carries a tangential history in its RK4 stages (doc/physics.md section 3), where the
+// accounting sees none of it: that pair is refused rather than balanced wrongly.
+TEST(Energy, RefusedWithEventRk4AndATangentialHistory) {
+  const std::string scene = R"(
+materials: [{name: m, density: 1000.0}]
+contact:
+  law: linear_spring_dashpot
+  k_n: 1.0e4
+  e_n: 0.9
+  tangential: {law: linear, k_t_ratio: 1.0, friction: 0.3}
+walls: [{plane: {point: [0, 0, 0], normal: [0, 0, 1]}}]
+particles: [{position: [0, 0, 0.02], velocity: [0.1, 0, 0], radius: 0.01, material: m}]
+integrator: event_rk4
+time_step: {value: 1.0e-5}
+end_time: 1.0e-3
+)";
+  EXPECT_NO_THROW((void)compose(parse_scene(scene, "s.yaml")));
+  try {
+    (void)compose(parse_scene(scene + "energy: true\n", "s.yaml"));
+    ADD_FAILURE() << "energy: true with event_rk4 and friction was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("energy: the energy balance does not follow event_rk4"),
+              std::string::npos)
+        << e.what();
+  }
+}

@@ -89,6 +89,7 @@ public:
   void add(const ContactGeometry& g, double bound, State& state, double dt, Out& out) const {
     of(g.pair).template add<kEnergies>(g, bound, state, dt, out);
   }
+  auto springs(const ContactGeometry& g) const { return of(g.pair).springs(g); }
   double frequency_ratio(const PairProperties& pp) const { return of(pp).frequency_ratio(pp); }
   bool operator==(const PerMaterialPairTangential&) const = default;
 };

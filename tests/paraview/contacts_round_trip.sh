@@ -17,13 +17,7 @@ render() {
   xvfb-run -a -n $((100 + RANDOM % 800)) pvbatch "$src/tools/paraview/render_contacts.py" "$work/out" \
     --time "$time" --png "$work/contacts.png" --network-json "$work/network.json"
 }
-# Xvfb can lose a race for its display, and on a loaded machine pvbatch sometimes cannot connect
-# to a fresh one ("bad X server connection"): up to four tries, printing what a failed one said.
-for try in 1 2 3 4; do
-  render > "$work/render.log" 2>&1 && break
-  grep -m1 "ERR|" "$work/render.log" || tail -3 "$work/render.log"
-  [ "$try" = 4 ] && { cat "$work/render.log"; exit 1; }
-  echo "retrying ($try of 4 failed)"
-done
+. "$src/tests/paraview/render_retry.sh"
+render_with_retries "$work/render.log"
 # The scene's friction coefficients: pairs 0.5, walls 0.3.
 /usr/bin/python3 "$src/tests/paraview/check_contacts.py" "$work/network.json" "$work/contacts.png" 0.5 0.3 "$tol"

@@ -16,9 +16,8 @@ render() {
   xvfb-run -a -n $((100 + RANDOM % 800)) pvbatch "$src/tools/paraview/render.py" "$work/out" --time 0.5 \
     --png "$work/frame.png" --positions-json "$work/positions.json"
 }
-# Xvfb can still lose a race for its display ("bad X server connection"): one retry, with what
-# the first try printed.
-render > "$work/render.log" 2>&1 || { cat "$work/render.log"; echo "retrying once"; render; }
+. "$src/tests/paraview/render_retry.sh"
+render_with_retries "$work/render.log"
 # Debian's python3, which has python3-matplotlib (a pyenv python3 earlier on PATH may not).
 /usr/bin/python3 "$src/tests/paraview/check_render.py" "$work/out/trajectory.csv" "$work/positions.json" \
   "$work/frame.png"

@@ -209,6 +209,9 @@ public:
   using model_type = Model;
   using State = typename Model::State;
   // Whether event_rk4 can carry this model's history (a tangential law, no rolling one).
+  // The members only a model with a tangential history has are member templates constrained on
+  // it: an explicit instantiation of the class (simulation.cpp) then leaves them out for the
+  // others, which clang 14 does not do for a constrained non-template member.
   static constexpr bool kCarries = Model::carries_tangential_history;
 
   // dt: the step, over which a model with history advances it at each evaluation.
@@ -533,8 +536,9 @@ private:
   static constexpr double kCapBand = 1e-10;
 
   // The frozen contact's force: continued normal law, and the tangential force of its mode.
-  ContactResult frozen_result(const Model& model, const ContactGeometry& g, std::uint8_t code,
-                              std::size_t slot) requires kCarries {
+  template <bool kOn = kCarries>
+  requires kOn ContactResult frozen_result(const Model& model, const ContactGeometry& g,
+                                           std::uint8_t code, std::size_t slot) {
     if (code == kClamped) { // no normal force, so no friction: the history rests
       frozen_xi_rate_[slot].setZero();
       return {};
@@ -599,8 +603,9 @@ private:
   // +-1e-6 of the step (its rounding error is about 1e-10 of the force over the contact time).
   // Positive: the trial force leaves the limit's circle, the slide goes on; negative: it falls
   // inside, the contact sticks (the continuous form of the law's per-step test).
-  double slide_margin_rate(const Particles& p, const Model& model, bool wall, std::size_t i,
-                           std::size_t jw, const Vec3& u) const requires kCarries {
+  template <bool kOn = kCarries>
+  requires kOn double slide_margin_rate(const Particles& p, const Model& model, bool wall,
+                                        std::size_t i, std::size_t jw, const Vec3& u) const {
     const ContactGeometry g0 = moved_geometry(p, wall, i, jw, 0.0);
     const auto t0 = model.trial(g0, Vec3::Zero());
     const Vec3 held = history_holding(t0.springs, t0.cap * into_tangent_plane(u, g0.normal), t0.vt);
@@ -615,7 +620,8 @@ private:
   // At freeze(): each acting contact's history into frozen_xi_ and its rate, and its mode: it
   // slides if its trial force exceeds the limit (the history is then reset to the limit's), or
   // is at the limit and heading out; otherwise it sticks. Contacts no longer touching end.
-  void load_frozen_history(const Particles& p) requires kCarries {
+  template <bool kOn = kCarries>
+  requires kOn void load_frozen_history(const Particles& p) {
     wall_slots_ = search_ ? wall_candidates_.size() : p.size() * planes_.size();
     const std::size_t slots = wall_slots_ + (search_ ? search_->pairs().neighbors.size() : 0);
     frozen_xi_.assign(slots, Vec3::Zero());
@@ -653,7 +659,8 @@ private:
 
   // Whether an acting frozen contact has switched: a sticking one's trial force past the limit,
   // a sliding one's heading inside it.
-  bool mode_changed(const Particles& p) const requires kCarries {
+  template <bool kOn = kCarries>
+  requires kOn bool mode_changed(const Particles& p) const {
     bool any = false;
     for_each_entry(
         p, [&](std::size_t slot, bool wall, std::size_t entry, std::size_t i, std::size_t jw) {

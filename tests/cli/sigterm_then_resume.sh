@@ -7,21 +7,30 @@ vdem=$1 scene=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
 "$vdem" run "$scene" --quiet --output-dir "$work/whole" > "$work/whole.stdout"
 
-"$vdem" run "$scene" --quiet --output-dir "$work/cut" > "$work/cut.stdout" 2> "$work/cut.stderr" &
-pid=$!
-# A pause drawn at random (printed) after the first few frames: the step it stops at is chance.
-for _ in $(seq 200); do
-  [ "$(ls "$work/cut" 2>/dev/null | grep -c '\.vtp$')" -gt 3 ] && break
-  sleep 0.05
+# SIGTERM once a frame count drawn at random (printed) has been written: the step it stops at is
+# chance. The whole run writes 41 frames in about a second on a free core, so a target among the
+# first 20, polled every 10 ms, leaves it half its run to go; a run that still ends first (a
+# stalled poller on a loaded machine) is tried again, up to three times.
+for attempt in 1 2 3; do
+  rm -rf "$work/cut"
+  "$vdem" run "$scene" --quiet --output-dir "$work/cut" > "$work/cut.stdout" 2> "$work/cut.stderr" &
+  pid=$!
+  target=$(( 4 + RANDOM % 17 ))
+  echo "attempt $attempt: SIGTERM after frame $target"
+  for _ in $(seq 2000); do
+    [ "$(ls "$work/cut" 2>/dev/null | grep -c '\.vtp$')" -ge "$target" ] && break
+    kill -0 "$pid" 2>/dev/null || break
+    sleep 0.01
+  done
+  kill -TERM "$pid" 2>/dev/null || true
+  set +e
+  wait "$pid"
+  code=$?
+  set -e
+  [ "$code" -ne 0 ] && break
+  echo "the run ended before the signal"
+  [ "$attempt" = 3 ] && exit 1
 done
-pause=$(( RANDOM % 20 ))
-echo "pausing ${pause}0 ms more before SIGTERM"
-sleep "0.${pause}"
-kill -TERM "$pid"
-set +e
-wait "$pid"
-code=$?
-set -e
 [ "$code" -eq 143 ] || { echo "exit code $code, expected 143"; cat "$work/cut.stderr"; exit 1; }
 grep "interrupted by SIGTERM" "$work/cut.stderr" || { echo "no message"; cat "$work/cut.stderr"; exit 1; }
 [ -f "$work/cut/checkpoint.h5" ] || { echo "no checkpoint"; exit 1; }

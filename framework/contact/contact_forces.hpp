@@ -130,12 +130,10 @@ public:
   // be taken particle by particle (Engine's fused pass): begin_particle_pass, then
   // particle_acceleration for each particle in any order, then end_particle_pass.
   bool per_particle() const { return !search_; }
+  // Inlined into every step: a size test, with the sizing out of line.
   void begin_particle_pass(const Particles& p) {
-    if (clearance2_.size() != p.size()) {
-      clearance2_.assign(p.size(), -1.0); // measure on first use
-      measured_at_.assign(p.size(), Vec3::Zero());
-      prepare_wall_entries(p);
-    }
+    if (clearance2_.size() != p.size()) [[unlikely]]
+      size_particle_pass(p);
   }
   // The acceleration of particle i at its state, which the caller has stored in p.position[i]
   // and p.velocity[i] and passes in x (= p.position[i]) as well, so the common case needs no
@@ -145,7 +143,8 @@ public:
   // measured, less a rounding margin) since that measurement cannot touch a wall: its walls are
   // skipped, and its force is exactly what the full loop would give (zero). A unit normal means
   // a signed distance changes by at most the distance moved.
-  Vec3 particle_acceleration(Particles& p, std::size_t i, const Vec3& x, double& deepest) {
+  [[gnu::always_inline]] Vec3 particle_acceleration(Particles& p, std::size_t i, const Vec3& x,
+                                                    double& deepest) {
     if ((x - measured_at_[i]).squaredNorm() < clearance2_[i]) [[likely]] {
       p.force[i].setZero();
       p.contacts[i] = 0;
@@ -169,6 +168,11 @@ protected:
   virtual Vec3 wall_pass(Particles& p, std::size_t i, double& deepest) = 0;
   virtual void prepare_wall_entries(const Particles& p) = 0;
   virtual void write_back_frozen_history(const Particles&) {}
+  [[gnu::noinline]] void size_particle_pass(const Particles& p) {
+    clearance2_.assign(p.size(), -1.0); // measure on first use
+    measured_at_.assign(p.size(), Vec3::Zero());
+    prepare_wall_entries(p);
+  }
 
   // A wall as the loops use it: 32 bytes, signed distance = normal . x - offset.
   struct Plane {

@@ -95,7 +95,9 @@ struct SymplecticEuler : Staged<SymplecticEuler> {
   // evaluations at the step's end, its start and the step before (the engine integrates the
   // contacts' dissipation powers with them, doc/physics.md section 15): here a(n) alone.
   static constexpr double kRateWeights[3] = {0.0, 1.0, 0.0};
-  template <Block B> void pre_force(std::size_t, Vec3& q, Vec3& u, const Vec3& a, double dt) const {
+  template <Block B>
+  [[gnu::always_inline]] void pre_force(std::size_t, Vec3& q, Vec3& u, const Vec3& a,
+                                        double dt) const {
     u += dt * a;
     if constexpr (B == Block::Translation)
       q += dt * u;
@@ -109,12 +111,16 @@ struct SymplecticEuler : Staged<SymplecticEuler> {
 struct VelocityVerlet : Staged<VelocityVerlet> {
   static constexpr const char* name = "velocity_verlet";
   static constexpr double kRateWeights[3] = {0.5, 0.5, 0.0}; // half kicks with a(n), a(n+1)
-  template <Block B> void pre_force(std::size_t, Vec3& q, Vec3& u, const Vec3& a, double dt) const {
+  template <Block B>
+  [[gnu::always_inline]] void pre_force(std::size_t, Vec3& q, Vec3& u, const Vec3& a,
+                                        double dt) const {
     u += 0.5 * dt * a;
     if constexpr (B == Block::Translation)
       q += dt * u;
   }
-  void post_force(Vec3& u, const Vec3& a, double dt) const { u += 0.5 * dt * a; }
+  [[gnu::always_inline]] void post_force(Vec3& u, const Vec3& a, double dt) const {
+    u += 0.5 * dt * a;
+  }
 };
 
 // MFIX ADAMS_BASHFORTH: u(n+1) = u(n) + dt/2 (3 a(n) - a(n-1)); q(n+1) = q(n) + dt/2 (u(n) +
@@ -150,7 +156,8 @@ struct AdamsBashforthMfix : Staged<AdamsBashforthMfix> {
     if (p.rotates() && previous_angular_acceleration.size() != p.size())
       previous_angular_acceleration = p.angular_acceleration;
   }
-  template <Block B> void pre_force(std::size_t i, Vec3& q, Vec3& u, const Vec3& a, double dt) {
+  template <Block B>
+  [[gnu::always_inline]] void pre_force(std::size_t i, Vec3& q, Vec3& u, const Vec3& a, double dt) {
     Vec3& previous =
         B == Block::Translation ? previous_acceleration[i] : previous_angular_acceleration[i];
     const double h = 0.5 * dt;

@@ -261,9 +261,11 @@ private:
     previous_ = now;
   }
 
-  // One step, fused or staged, and its health checks. Always inlined: left to GCC, the loop
-  // with an observer that reads a flag (vdem run's signal check) took DEM02's steps 1.4-1.7x as
-  // long as the plain loop in one build, 1.06-1.09x with it (BM_Dem02StepSignalChecked).
+  // One step, fused or staged, and its health checks. Always inlined, and so is the fused pass
+  // below: left to GCC, the loop with an observer that reads a flag (vdem run's signal check)
+  // took DEM02's steps 1.4-1.7x as long as the plain loop in one build, 1.06-1.09x with advance
+  // inlined; with advance inlined but fused_step out of line (a call per step) the plain loop
+  // took 1.35x as long as before (doc/performance.md, "Frictionless, before and after").
   [[gnu::always_inline]] void advance(bool fused) {
     if constexpr (Integrator::staged) {
       if (fused) {
@@ -284,7 +286,7 @@ private:
   // state in registers. Same numbers as integrator_.step (see integrators.hpp). Rotation needs
   // no place here: rotating particles take the staged loop (run). Gas: whether the scene's gas
   // acts, chosen once per step, so a scene without one runs the loop it always ran.
-  template <bool Gas> Health fused_step() requires Integrator::staged {
+  template <bool Gas> [[gnu::always_inline]] Health fused_step() requires Integrator::staged {
     integrator_.prepare(p_);
     ForceField& forces = *forces_;
     forces.begin_particle_pass(p_);
@@ -295,7 +297,8 @@ private:
     const double* const m = p_.mass.data();
     const double* const v2_max = max_speed2_.data();
     [[maybe_unused]] const UniformGas* const gas = gas_ ? &*gas_ : nullptr;
-    const auto one = [&](std::size_t i, double& ke2, bool& too_fast, double& deepest) {
+    const auto one = [&](std::size_t i, double& ke2, bool& too_fast, double& deepest)
+        __attribute__((always_inline)) {
       Vec3 xi = x[i], vi = v[i];
       integrator_.template pre_force<Block::Translation>(i, xi, vi, a[i], dt_);
       x[i] = xi;

@@ -136,15 +136,7 @@ void VtkSeriesWriter::write_frame(double time, const Particles& p) {
     pd->AddArray(vector_array("torque", p.torque));
   }
   pd->SetActiveScalars("speed");
-  vtkNew<vtkDoubleArray> t;
-  t->SetName("TimeValue"); // the frame's time, also inside the file itself
-  t->InsertNextValue(time);
-  data->GetFieldData()->AddArray(t);
-
-  const std::string name = fmt::format("{}_{:06d}.vtp", basename_, frames_.size());
-  write_polydata(data, fs::path(folder_) / name, encoding_);
-  frames_.emplace_back(time, name);
-  write_collection();
+  write_next_frame(time, data);
 }
 
 void VtkSeriesWriter::write_contacts(double time, const Particles& p,
@@ -219,12 +211,19 @@ void VtkSeriesWriter::write_contacts(double time, const Particles& p,
   cd->AddArray(id_j);
   cd->AddArray(wall);
   cd->SetActiveScalars("normal_force");
+  write_next_frame(time, data);
+}
+
+std::string VtkSeriesWriter::frame_name(std::size_t k) const {
+  return fmt::format("{}_{:06d}.vtp", basename_, k);
+}
+
+void VtkSeriesWriter::write_next_frame(double time, vtkPolyData* data) {
   vtkNew<vtkDoubleArray> t;
-  t->SetName("TimeValue");
+  t->SetName("TimeValue"); // the frame's time, also inside the file itself
   t->InsertNextValue(time);
   data->GetFieldData()->AddArray(t);
-
-  const std::string name = fmt::format("{}_{:06d}.vtp", basename_, frames_.size());
+  const std::string name = frame_name(frames_.size());
   write_polydata(data, fs::path(folder_) / name, encoding_);
   frames_.emplace_back(time, name);
   write_collection();
@@ -258,7 +257,7 @@ void VtkSeriesWriter::write_collection() const {
 void VtkSeriesWriter::resume(const std::vector<double>& frame_times) {
   frames_.clear();
   for (const double t : frame_times)
-    frames_.emplace_back(t, fmt::format("{}_{:06d}.vtp", basename_, frames_.size()));
+    frames_.emplace_back(t, frame_name(frames_.size()));
   write_collection(); // drops any frame a crashed run wrote after the checkpoint
 }
 

@@ -13,6 +13,8 @@
 #include <utility>
 #include <vector>
 
+class vtkPolyData;
+
 namespace vdem {
 
 class VtkSeriesWriter {
@@ -50,6 +52,11 @@ public:
   void resume(const std::vector<double>& frame_times);
 
 private:
+  // The file name of frame k: basename_ and k in six digits, e.g. particles_000012.vtp.
+  std::string frame_name(std::size_t k) const;
+  // Adds the time to data as its field TimeValue, writes it as the series' next frame and lists
+  // it in the collection.
+  void write_next_frame(double time, vtkPolyData* data);
   void write_collection() const;
 
   std::string folder_;

@@ -7,16 +7,15 @@
 #include "io/scene_yaml.hpp"
 #include "io/vtk_output.hpp"
 #include "simulation/simulation.hpp"
+#include "test_helpers.hpp"
 
 #include <gtest/gtest.h>
 #include <vtkCell.h>
 #include <vtkCellData.h>
 #include <vtkCellType.h>
 #include <vtkDataArray.h>
-#include <vtkNew.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
-#include <vtkXMLPolyDataReader.h>
 
 #include <cmath>
 #include <cstdio>
@@ -67,14 +66,6 @@ Initial initial_network(const Scene& s) {
         out.p = e.particles();
       },
       sim);
-  return out;
-}
-
-vtkSmartPointer<vtkPolyData> read_vtp(const fs::path& file) {
-  vtkNew<vtkXMLPolyDataReader> r;
-  r->SetFileName(file.c_str());
-  r->Update();
-  vtkSmartPointer<vtkPolyData> out = r->GetOutput();
   return out;
 }
 
@@ -178,7 +169,7 @@ TEST(ContactNetwork, WrittenAsLinesAndVerticesWithTheirArrays) {
   VtkSeriesWriter w(dir.string(), VtkEncoding::Ascii, VtkSeriesWriter::kContactsBasename);
   w.write_contacts(0.25, in.p, in.net);
   ASSERT_EQ(w.collection_path(), (dir / "contacts.pvd").string());
-  const vtkSmartPointer<vtkPolyData> d = read_vtp(dir / "contacts_000000.vtp");
+  const vtkSmartPointer<vtkPolyData> d = test::read_vtp(dir / "contacts_000000.vtp");
   // Points: the two centres, then the wall contact's point. Cells: the vertex, then the line.
   ASSERT_EQ(d->GetNumberOfPoints(), 3);
   ASSERT_EQ(d->GetNumberOfCells(), 2);

@@ -9,14 +9,15 @@
 #include "io/scene_yaml.hpp"
 #include "scene/properties.hpp"
 #include "simulation/simulation.hpp"
+#include "test_helpers.hpp"
 #include "walls/plane.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -111,45 +112,13 @@ struct SlipRoll {
   }
 };
 
-// 144 spheres of two sizes thrown into a box under gravity: they land, bounce, slide, roll and
-// settle, with many contacts starting and ending. Frictional with rolling resistance, or
-// frictionless (mu = 0) and elastic (e_n = 1) for a conservative run.
+// The bed of test::thrown_bed, keeping its energy balance; the frictional one also with rolling
+// resistance (EPSD, mu_r = 0.1, dashpot 0.3 of critical). Frictionless (mu = 0) and elastic
+// (e_n = 1) for a conservative run.
 Scene bed(bool frictional, double e_n, double dt, double end_time) {
-  Scene s;
-  s.source = "test";
-  s.gravity = Vec3(0, 0, -9.81);
-  s.materials = {{"glass", 2500.0, 7.0e10, 0.25, std::nullopt, std::nullopt}};
-  const auto box = make_box(Vec3::Zero(), Vec3(0.02, 0.02, 0.04));
-  s.walls.assign(box.begin(), box.end());
-  s.contact.k_n = 1e5;
-  s.contact.e_n = e_n;
-  s.contact.end_of_contact = EndOfContact::Clamp;
-  if (frictional) {
-    s.contact.tangential.law = TangentialLaw::Linear;
-    s.contact.tangential.k_t_ratio = 2.0 / 7.0;
-    s.contact.tangential.friction = 0.5;
-    s.contact.tangential.damping = 0.5;
+  Scene s = test::thrown_bed(frictional, e_n, dt, end_time);
+  if (frictional)
     s.contact.rolling = {RollingLaw::Epsd, 0.1, std::numeric_limits<double>::quiet_NaN(), 0.3};
-  }
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j)
-      for (int k = 0; k < 4; ++k) {
-        const double r = (i + j + k) % 2 ? 1.2e-3 : 0.9e-3;
-        ParticleSpec p{
-            Vec3(2e-3 + 3e-3 * i + 2e-4 * u(rng), 2e-3 + 3e-3 * j + 2e-4 * u(rng), 2e-3 + 3e-3 * k),
-            0.2 * Vec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5), r, 0};
-        if (frictional)
-          p.angular_velocity = 100.0 * Vec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5);
-        s.particles.push_back(p);
-      }
-  s.neighbor_search.method = NeighborMethod::VerletList;
-  s.neighbor_search.skin = 3e-4;
-  s.integrator = IntegratorKind::VelocityVerlet;
-  s.time_step.value = dt;
-  s.end_time = end_time;
-  s.threads = 1;
   s.energy = true;
   return s;
 }

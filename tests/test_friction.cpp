@@ -11,13 +11,13 @@
 #include "scene/contact_models.hpp"
 #include "scene/stability.hpp"
 #include "simulation/simulation.hpp"
+#include "test_helpers.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <numbers>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -477,29 +477,11 @@ TEST(Friction, UnequalSpheresConserveMomentumAndAngularMomentum) {
 
 namespace {
 
-// A box of spheres of two sizes, falling and colliding with friction.
+// The frictional bed of test::thrown_bed (e_n = 0.5) with the given search, to 0.08 s: 16,000
+// steps, in which the bed lands and many contacts start and end.
 Scene frictional_box(NeighborMethod method) {
-  Scene s = sphere_on_wall(Vec3::UnitZ(), 9.81, "linear", 0.5, 0.5, EndOfContact::Clamp);
-  const auto box = make_box(Vec3::Zero(), Vec3(0.02, 0.02, 0.04));
-  s.walls.assign(box.begin(), box.end());
-  s.contact.tangential.damping = 0.5;
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j)
-      for (int k = 0; k < 4; ++k) {
-        const double r = (i + j + k) % 2 ? 1.2e-3 : 0.9e-3;
-        ParticleSpec p{
-            Vec3(2e-3 + 3e-3 * i + 2e-4 * u(rng), 2e-3 + 3e-3 * j + 2e-4 * u(rng), 2e-3 + 3e-3 * k),
-            0.2 * Vec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5), r, 0};
-        p.angular_velocity = 100.0 * Vec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5);
-        s.particles.push_back(p);
-      }
+  Scene s = test::thrown_bed(true, 0.5, 5e-6, 0.08);
   s.neighbor_search.method = method;
-  s.neighbor_search.skin = 3e-4;
-  s.allow_initial_overlap = false;
-  s.time_step.value = 5e-6;
-  s.end_time = 0.08; // 16,000 steps: the bed lands and many contacts start and end
   return s;
 }
 

@@ -1,12 +1,18 @@
 #pragma once
 // What several test files share: a path for a temporary file, the scenes more than one file
-// runs, and the fused pass run beside the staged loops.
+// runs, the fused pass run beside the staged loops, and a .vtp file read back with VTK's reader.
 #include "io/scene_yaml.hpp"
 #include "simulation/simulation.hpp"
+#include "walls/plane.hpp"
 
 #include <gtest/gtest.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkXMLPolyDataReader.h>
 
 #include <filesystem>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -55,6 +61,51 @@ end_time: 1.0
 )";
 }
 
+// 144 spheres of two sizes (r = 0.9 and 1.2 mm, glass of 2500 kg/m^3) on a 6 x 6 x 4 lattice
+// of 3 mm with a random jitter, thrown at up to 0.1 m/s per component into a box of 20 x 20 x
+// 40 mm under gravity: they land, bounce, slide, roll and settle, with many contacts starting
+// and ending. LSD k_n = 1e5 N/m with restitution e_n, clamped at the end of a contact.
+// `frictional`: linear friction (k_t = 2/7 k_n, mu = 0.5, tangential dashpot 0.5 of the normal
+// one) and random spins of up to 50 rad/s per component; else frictionless without spin.
+// Velocity Verlet at dt to end_time, a Verlet list (skin 0.3 mm), one thread.
+inline Scene thrown_bed(bool frictional, double e_n, double dt, double end_time) {
+  Scene s;
+  s.source = "test";
+  s.gravity = Vec3(0, 0, -9.81);
+  s.materials = {{"glass", 2500.0, 7.0e10, 0.25, std::nullopt, std::nullopt}};
+  const auto box = make_box(Vec3::Zero(), Vec3(0.02, 0.02, 0.04));
+  s.walls.assign(box.begin(), box.end());
+  s.contact.k_n = 1e5;
+  s.contact.e_n = e_n;
+  s.contact.end_of_contact = EndOfContact::Clamp;
+  if (frictional) {
+    s.contact.tangential.law = TangentialLaw::Linear;
+    s.contact.tangential.k_t_ratio = 2.0 / 7.0;
+    s.contact.tangential.friction = 0.5;
+    s.contact.tangential.damping = 0.5;
+  }
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j)
+      for (int k = 0; k < 4; ++k) {
+        const double r = (i + j + k) % 2 ? 1.2e-3 : 0.9e-3;
+        ParticleSpec p{
+            Vec3(2e-3 + 3e-3 * i + 2e-4 * u(rng), 2e-3 + 3e-3 * j + 2e-4 * u(rng), 2e-3 + 3e-3 * k),
+            0.2 * Vec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5), r, 0};
+        if (frictional)
+          p.angular_velocity = 100.0 * Vec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5);
+        s.particles.push_back(p);
+      }
+  s.neighbor_search.method = NeighborMethod::VerletList;
+  s.neighbor_search.skin = 3e-4;
+  s.integrator = IntegratorKind::VelocityVerlet;
+  s.time_step.value = dt;
+  s.end_time = end_time;
+  s.threads = 1;
+  return s;
+}
+
 // A scene without pair contacts run to t_end with integrator k twice: without a neighbour
 // search (the engine's fused pass, particle by particle) and with a Verlet list (the staged
 // loops). The end states, in that order, and the wall contacts counted over the steps of both.
@@ -82,6 +133,15 @@ inline FusedAndStaged run_fused_and_staged(const Scene& scene, IntegratorKind k,
         },
         sim);
   }
+  return out;
+}
+
+// The polydata of a .vtp file, read by VTK's XML reader.
+inline vtkSmartPointer<vtkPolyData> read_vtp(const std::filesystem::path& file) {
+  vtkNew<vtkXMLPolyDataReader> r;
+  r->SetFileName(file.c_str());
+  r->Update();
+  vtkSmartPointer<vtkPolyData> out = r->GetOutput();
   return out;
 }
 

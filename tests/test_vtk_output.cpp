@@ -4,6 +4,7 @@
 #include "io/scene_yaml.hpp"
 #include "io/vtk_output.hpp"
 #include "simulation/simulation.hpp"
+#include "test_helpers.hpp"
 
 #include <gtest/gtest.h>
 #include <vtkCellArray.h>
@@ -14,7 +15,6 @@
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 #include <vtkXMLDataElement.h>
-#include <vtkXMLPolyDataReader.h>
 #include <vtkXMLUtilities.h>
 
 #include <filesystem>
@@ -35,14 +35,6 @@ Particles sample_particles() {
   p.force[1] = Vec3(0.0, 0.0, 12.5);
   p.contacts[1] = 2;
   return p;
-}
-
-vtkSmartPointer<vtkPolyData> read_vtp(const fs::path& file) {
-  vtkNew<vtkXMLPolyDataReader> r;
-  r->SetFileName(file.c_str());
-  r->Update();
-  vtkSmartPointer<vtkPolyData> out = r->GetOutput();
-  return out;
 }
 
 fs::path fresh_dir(const std::string& name) {
@@ -79,7 +71,7 @@ TEST_P(VtkRoundTrip, FramesHoldTheStateAndThePvdTheTimes) {
   for (const auto& entry : fs::directory_iterator(dir))
     EXPECT_NE(entry.path().extension(), ".part") << "a temporary file was left behind";
 
-  const auto data = read_vtp(dir / coll->GetNestedElement(1)->GetAttribute("file"));
+  const auto data = test::read_vtp(dir / coll->GetNestedElement(1)->GetAttribute("file"));
   ASSERT_EQ(data->GetNumberOfPoints(), 3);
   EXPECT_EQ(data->GetNumberOfVerts(), 3);
   vtkPointData* pd = data->GetPointData();
@@ -114,10 +106,10 @@ TEST(VtkRotation, RotatingParticlesCarryTheirSpinAndTorque) {
   p.angular_velocity[2] = Vec3(3.0, -4.0, 1.0 / 3.0);
   p.torque[1] = Vec3(0.0, 2e-6, -1e-7);
   w.write_frame(0.5, p);
-  const auto still = read_vtp(dir / "particles_000000.vtp");
+  const auto still = test::read_vtp(dir / "particles_000000.vtp");
   EXPECT_EQ(still->GetPointData()->GetArray("angular_velocity"), nullptr);
   EXPECT_EQ(still->GetPointData()->GetArray("torque"), nullptr);
-  const auto spun = read_vtp(dir / "particles_000001.vtp");
+  const auto spun = test::read_vtp(dir / "particles_000001.vtp");
   vtkDataArray* w_arr = spun->GetPointData()->GetArray("angular_velocity");
   vtkDataArray* t_arr = spun->GetPointData()->GetArray("torque");
   ASSERT_NE(w_arr, nullptr);
@@ -140,7 +132,7 @@ TEST(VtkWalls, BoxFacesArePolygonsOnTheirPlanes) {
   const auto box = make_box(Vec3(0, 0, 0), Vec3(1, 2, 3));
   const std::vector<PlaneWall> walls(box.begin(), box.end());
   w.write_walls(walls, sample_particles());
-  const auto data = read_vtp(dir / "walls.vtp");
+  const auto data = test::read_vtp(dir / "walls.vtp");
   ASSERT_EQ(data->GetNumberOfPolys(), 6);
   vtkNew<vtkIdList> ids;
   data->GetPolys()->InitTraversal();
@@ -281,8 +273,9 @@ end_time: 5.0
   ASSERT_EQ(static_cast<std::size_t>(coll->GetNumberOfNestedElements()),
             outputs.vtk()->frames_written());
   for (int k = 0; k < coll->GetNumberOfNestedElements(); ++k)
-    EXPECT_EQ(read_vtp(dir / coll->GetNestedElement(k)->GetAttribute("file"))->GetNumberOfPoints(),
-              1);
+    EXPECT_EQ(
+        test::read_vtp(dir / coll->GetNestedElement(k)->GetAttribute("file"))->GetNumberOfPoints(),
+        1);
 }
 
 TEST(OutputSchedule, IntervalsLongerThanAStepButBelowAnUlpOfTheTimeNeverHang) {

@@ -117,6 +117,33 @@ Scene sphere_on_wall(const Vec3& n, double g, const std::string& law, double mu,
   return s;
 }
 
+// MFIX DEM04's sphere (d = 1 mm, 1e4 kg/m^3, k_n = k_t = 1e4 N/m, e = 1: no dashpot, mu = 0.4)
+// on a tilted floor of normal n, gravity 9.81 m/s^2 along -n, set sliding at u0 = 0.1 m/s along
+// the tangent t without spin from its resting overlap delta = m g / k_n. Its closed form: the
+// lever l = r - delta/2, the slip's end t_s = u0 / (mu g (1 + 2.5 l^2/r^2)), then the sticking
+// mode of frequency omega_t = sqrt(3.5 k_t / m), in which the centre's speed swings by at most
+// mu g / omega_t.
+struct TiltedSlipRoll {
+  Vec3 n = Vec3(0.3, -0.5, 0.8).normalized();
+  Vec3 t = tangent_of(n);
+  double g = 9.81, u0 = 0.1, mu = 0.4, r = 5e-4, rho = 1e4, k = 1e4;
+  double m = rho * 4.0 / 3.0 * kPi * r * r * r;
+  double delta = m * g / k, l = r - 0.5 * delta, lam = l * l / (r * r);
+  double ts = u0 / (mu * g * (1.0 + 2.5 * lam));
+  double omega_t = std::sqrt(3.5 * k / m), dv_stick = mu * g / omega_t;
+  // The scene with integrator integ at the step dt (end_time left to the caller).
+  Scene scene(IntegratorKind integ, double dt) const {
+    Scene s = sphere_on_wall(n, g, "linear", mu, 1.0, EndOfContact::Pull);
+    s.materials[0].density = rho;
+    s.contact.k_n = k;
+    s.contact.tangential.k_t_ratio = 1.0;
+    s.integrator = integ;
+    s.particles = {{(r - delta) * n, u0 * t, r, 0}};
+    s.time_step.value = dt;
+    return s;
+  }
+};
+
 } // namespace
 
 // --- The law's conventions ----------------------------------------------------------------
@@ -236,47 +263,37 @@ TEST(Friction, SlipThenRollOnAFloorOfAnyOrientation) {
   // t_s = u0 / (mu g (1 + 2.5 l^2/r^2)) (2 u0 / (7 mu g) for l = r), then at 5 u0 / 7. The floor
   // is tilted (any orientation must do), gravity along its normal; the sphere starts at its
   // resting overlap, so the normal force stays m g.
-  const Vec3 n = Vec3(0.3, -0.5, 0.8).normalized();
-  const double g = 9.81, u0 = 0.1, mu = 0.4, r = 5e-4, rho = 1e4, k = 1e4;
-  const double m = rho * 4.0 / 3.0 * kPi * r * r * r;
-  const double delta = m * g / k, l = r - 0.5 * delta, lam = l * l / (r * r);
-  const double ts = u0 / (mu * g * (1.0 + 2.5 * lam));
+  const TiltedSlipRoll d;
   // Once it sticks, the tangential spring (undamped: e = 1 gives eta_n = 0) oscillates with the
   // energy it held at the limit, (mu m g)^2 / (2 k_t), in the sticking mode of frequency
   // omega_t = sqrt(3.5 k_t / m): the centre's speed then swings by at most mu g / omega_t
   // (4.8e-5 m/s here), the slip by mu g sqrt(3.5 m / k_t) (1.7e-4 m/s).
-  const double omega_t = std::sqrt(3.5 * k / m);
-  const double dv_stick = mu * g / omega_t, slip_stick = mu * g * std::sqrt(3.5 * m / k);
-  const Vec3 t = tangent_of(n);
+  const double slip_stick = d.mu * d.g * std::sqrt(3.5 * d.m / d.k);
   for (IntegratorKind integ : {IntegratorKind::VelocityVerlet, IntegratorKind::SymplecticEuler,
                                IntegratorKind::AdamsBashforthMfix}) {
-    Scene s = sphere_on_wall(n, g, "linear", mu, 1.0, EndOfContact::Pull);
-    s.materials[0].density = rho;
-    s.contact.k_n = k;
-    s.contact.tangential.k_t_ratio = 1.0;
-    s.integrator = integ;
-    s.particles = {{(r - delta) * n, u0 * t, r, 0}};
-    s.time_step.value = 1e-6;
+    Scene s = d.scene(integ, 1e-6);
     for (double frac : {0.5, 3.0}) { // sliding, then rolling
-      s.end_time = frac * ts;
+      s.end_time = frac * d.ts;
       const Outcome o = run_scene(s);
       const Vec3 v = o.p.velocity[0], w = o.p.angular_velocity[0];
-      const double slip = (v + w.cross(-l * n)).dot(t);
+      const double slip = (v + w.cross(-d.l * d.n)).dot(d.t);
       if (frac < 1.0) {
         // Constant forces while sliding: every scheme is exact up to rounding and the step
         // the run ends on (within dt of end_time: mu g dt = 4e-6 m/s).
-        EXPECT_NEAR(v.dot(t), u0 - mu * g * o.time, 1e-7) << to_string(integ);
+        EXPECT_NEAR(v.dot(d.t), d.u0 - d.mu * d.g * o.time, 1e-7) << to_string(integ);
         // The spin about n x t (rolling forward), 2.5 mu g l t / r^2.
-        EXPECT_NEAR(w.dot(n.cross(t)), 2.5 * mu * g * l * o.time / (r * r), 1e-7 / r)
+        EXPECT_NEAR(w.dot(d.n.cross(d.t)), 2.5 * d.mu * d.g * d.l * o.time / (d.r * d.r),
+                    1e-7 / d.r)
             << to_string(integ);
-        EXPECT_NEAR(slip, u0 - mu * g * (1.0 + 2.5 * lam) * o.time, 2e-7) << to_string(integ);
+        EXPECT_NEAR(slip, d.u0 - d.mu * d.g * (1.0 + 2.5 * d.lam) * o.time, 2e-7)
+            << to_string(integ);
       } else {
-        EXPECT_NEAR(v.dot(t), 2.5 * lam / (1.0 + 2.5 * lam) * u0, 2.0 * dv_stick)
+        EXPECT_NEAR(v.dot(d.t), 2.5 * d.lam / (1.0 + 2.5 * d.lam) * d.u0, 2.0 * d.dv_stick)
             << to_string(integ);
-        EXPECT_NEAR(std::abs(v.dot(t) - 5.0 * u0 / 7.0), 0.0, 2.0 * dv_stick);
+        EXPECT_NEAR(std::abs(v.dot(d.t) - 5.0 * d.u0 / 7.0), 0.0, 2.0 * d.dv_stick);
         EXPECT_LE(std::abs(slip), 2.0 * slip_stick) << to_string(integ);
       }
-      EXPECT_NEAR(v.dot(n), 0.0, 1e-9) << to_string(integ);
+      EXPECT_NEAR(v.dot(d.n), 0.0, 1e-9) << to_string(integ);
     }
   }
 }
@@ -625,23 +642,12 @@ TEST(EventRk4Friction, SlipThenRollIsExactWhileSlidingAndRollsAtTheClosedFormsSp
   // centre's speed swings about the rolling speed within the sticking bound mu g / omega_t:
   // measured at the step ends, 60 per sticking period, its centre 0.005 of the bound from
   // u_roll and its half range 0.9915 of the bound (limits 0.01 and 0.98 to 1.01).
-  const Vec3 n = Vec3(0.3, -0.5, 0.8).normalized();
-  const double g = 9.81, u0 = 0.1, mu = 0.4, r = 5e-4, rho = 1e4, k = 1e4;
-  const double m = rho * 4.0 / 3.0 * kPi * r * r * r;
-  const double delta = m * g / k, l = r - 0.5 * delta, lam = l * l / (r * r);
-  const double ts = u0 / (mu * g * (1.0 + 2.5 * lam));
-  const double omega_t = std::sqrt(3.5 * k / m), dv_stick = mu * g / omega_t;
-  const double u_roll = 2.5 * lam / (1.0 + 2.5 * lam) * u0;
-  const Vec3 t = tangent_of(n);
-  const double t_star = mu * m * g / (k * u0), dv_ramp = 0.5 * mu * g * t_star;
-  Scene s = sphere_on_wall(n, g, "linear", mu, 1.0, EndOfContact::Pull);
-  s.materials[0].density = rho;
-  s.contact.k_n = k;
-  s.contact.tangential.k_t_ratio = 1.0;
-  s.integrator = IntegratorKind::EventRk4;
-  s.particles = {{(r - delta) * n, u0 * t, r, 0}};
-  s.time_step.value = 1e-5; // 2 pi / omega_t = 6e-4 s: some 60 steps per sticking period
-  s.end_time = 3.0 * ts;
+  const TiltedSlipRoll d;
+  const double u_roll = 2.5 * d.lam / (1.0 + 2.5 * d.lam) * d.u0;
+  const double t_star = d.mu * d.m * d.g / (d.k * d.u0), dv_ramp = 0.5 * d.mu * d.g * t_star;
+  // A step of 1e-5 s: 2 pi / omega_t = 6e-4 s, some 60 steps per sticking period.
+  Scene s = d.scene(IntegratorKind::EventRk4, 1e-5);
+  s.end_time = 3.0 * d.ts;
   Simulation sim = compose(s);
   double worst_slide_v = 0.0, worst_slide_w = 0.0, v_max = -1.0, v_min = 1.0;
   std::visit(
@@ -649,25 +655,25 @@ TEST(EventRk4Friction, SlipThenRollIsExactWhileSlidingAndRollsAtTheClosedFormsSp
         e.run(s.end_time, [&](const auto& eng) {
           const Vec3 v = eng.particles().velocity[0], w = eng.particles().angular_velocity[0];
           const double time = eng.time();
-          if (time < ts) {
-            worst_slide_v =
-                std::max(worst_slide_v, std::abs(v.dot(t) - (u0 - mu * g * time + dv_ramp)));
-            worst_slide_w =
-                std::max(worst_slide_w, std::abs(w.dot(n.cross(t)) -
-                                                 2.5 * l * (mu * g * time - dv_ramp) / (r * r)));
+          if (time < d.ts) {
+            worst_slide_v = std::max(worst_slide_v,
+                                     std::abs(v.dot(d.t) - (d.u0 - d.mu * d.g * time + dv_ramp)));
+            worst_slide_w = std::max(
+                worst_slide_w, std::abs(w.dot(d.n.cross(d.t)) -
+                                        2.5 * d.l * (d.mu * d.g * time - dv_ramp) / (d.r * d.r)));
           } else {
-            v_max = std::max(v_max, v.dot(t));
-            v_min = std::min(v_min, v.dot(t));
+            v_max = std::max(v_max, v.dot(d.t));
+            v_min = std::min(v_min, v.dot(d.t));
           }
           return true;
         });
       },
       sim);
   EXPECT_LT(worst_slide_v, 1e-11);
-  EXPECT_LT(worst_slide_w, 1e-11 / r);
-  EXPECT_NEAR(0.5 * (v_max + v_min), u_roll, 1e-2 * dv_stick);
-  EXPECT_GT(0.5 * (v_max - v_min), 0.98 * dv_stick);
-  EXPECT_LT(0.5 * (v_max - v_min), 1.01 * dv_stick);
+  EXPECT_LT(worst_slide_w, 1e-11 / d.r);
+  EXPECT_NEAR(0.5 * (v_max + v_min), u_roll, 1e-2 * d.dv_stick);
+  EXPECT_GT(0.5 * (v_max - v_min), 0.98 * d.dv_stick);
+  EXPECT_LT(0.5 * (v_max - v_min), 1.01 * d.dv_stick);
 }
 
 TEST(EventRk4Friction, ObliqueImpactThatSlidesThroughoutIsTheRigidClosedForm) {

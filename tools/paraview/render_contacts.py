@@ -61,6 +61,17 @@ def network_at(contacts, particles, t):
             "cell_arrays": arrays_of(cd), "particle_arrays": arrays_of(pd)}
 
 
+def cells_between(contacts, array, lo, hi):
+    """A threshold filter keeping the cells whose `array` lies in [lo, hi]."""
+    f = pv.Threshold(Input=contacts)
+    f.Scalars = ["CELLS", array]
+    if hasattr(f, "LowerThreshold"):  # newer ParaView; older versions take one range
+        f.LowerThreshold, f.UpperThreshold = lo, hi
+    else:
+        f.ThresholdRange = [lo, hi]
+    return f
+
+
 def main(argv):
     args = parse_args(argv)
     pvd = os.path.join(args.folder, "contacts.pvd")
@@ -94,12 +105,7 @@ def main(argv):
     gdisplay.Opacity = 0.15
 
     # The pair contacts (lines), coloured by the normal force.
-    lines = pv.Threshold(Input=contacts)
-    lines.Scalars = ["CELLS", "wall"]
-    if hasattr(lines, "LowerThreshold"):
-        lines.LowerThreshold, lines.UpperThreshold = -1.5, -0.5
-    else:
-        lines.ThresholdRange = [-1.5, -0.5]
+    lines = cells_between(contacts, "wall", -1.5, -0.5)
     ldisplay = pv.Show(lines, view)
     ldisplay.SetRepresentationType("Wireframe")
     ldisplay.LineWidth = 5.0
@@ -116,12 +122,7 @@ def main(argv):
     bar.TitleColor = bar.LabelColor = [0.0, 0.0, 0.0]
 
     # Sliding contacts (lines and wall points) drawn over them in green.
-    sliding = pv.Threshold(Input=contacts)
-    sliding.Scalars = ["CELLS", "sliding"]
-    if hasattr(sliding, "LowerThreshold"):
-        sliding.LowerThreshold, sliding.UpperThreshold = 0.5, 1.5
-    else:
-        sliding.ThresholdRange = [0.5, 1.5]
+    sliding = cells_between(contacts, "sliding", 0.5, 1.5)
     sdisplay = pv.Show(sliding, view)
     sdisplay.SetRepresentationType("Wireframe")
     sdisplay.ColorArrayName = ["CELLS", ""]
@@ -131,12 +132,7 @@ def main(argv):
     sdisplay.RenderPointsAsSpheres = 1
 
     # Wall contacts: their points, in blue where they stick.
-    walls = pv.Threshold(Input=contacts)
-    walls.Scalars = ["CELLS", "wall"]
-    if hasattr(walls, "LowerThreshold"):
-        walls.LowerThreshold, walls.UpperThreshold = -0.5, 1e9
-    else:
-        walls.ThresholdRange = [-0.5, 1e9]
+    walls = cells_between(contacts, "wall", -0.5, 1e9)
     wdisplay = pv.Show(walls, view)
     wdisplay.SetRepresentationType("Points")
     wdisplay.ColorArrayName = ["CELLS", ""]

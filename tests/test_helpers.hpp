@@ -1,15 +1,12 @@
 #pragma once
 // What several test files share: a path for a temporary file, the scenes more than one file
-// runs, the fused pass run beside the staged loops, and a .vtp file read back with VTK's reader.
+// runs, the fused pass run beside the staged loops (a .vtp read back with VTK:
+// test_vtk_helpers.hpp).
 #include "io/scene_yaml.hpp"
 #include "simulation/simulation.hpp"
 #include "walls/plane.hpp"
 
 #include <gtest/gtest.h>
-#include <vtkNew.h>
-#include <vtkPolyData.h>
-#include <vtkSmartPointer.h>
-#include <vtkXMLPolyDataReader.h>
 
 #include <filesystem>
 #include <random>
@@ -133,15 +130,6 @@ inline FusedAndStaged run_fused_and_staged(const Scene& scene, IntegratorKind k,
         },
         sim);
   }
-  return out;
-}
-
-// The polydata of a .vtp file, read by VTK's XML reader.
-inline vtkSmartPointer<vtkPolyData> read_vtp(const std::filesystem::path& file) {
-  vtkNew<vtkXMLPolyDataReader> r;
-  r->SetFileName(file.c_str());
-  r->Update();
-  vtkSmartPointer<vtkPolyData> out = r->GetOutput();
   return out;
 }
 

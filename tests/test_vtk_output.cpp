@@ -5,6 +5,7 @@
 #include "io/vtk_output.hpp"
 #include "simulation/simulation.hpp"
 #include "test_helpers.hpp"
+#include "test_vtk_helpers.hpp"
 
 #include <gtest/gtest.h>
 #include <vtkCellArray.h>

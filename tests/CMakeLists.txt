@@ -297,3 +297,9 @@ set_tests_properties(layers.includes_go_down_only PROPERTIES LABELS unit)
 add_test(NAME fuzz.scene_dict_up_to_date
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/fuzz/make_dict.py --check)
 set_tests_properties(fuzz.scene_dict_up_to_date PROPERTIES LABELS unit)
+
+# What tools/report/make_report.py reads from vdem's CSV files and derives from them
+# (tools/report/report_data.py), on the small files of tests/data/report/: no run, no figure.
+add_test(NAME report.parsing
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/report/test_report_data.py)
+set_tests_properties(report.parsing PROPERTIES LABELS unit)

@@ -13,7 +13,8 @@ theory, MFIX's table and Kharaz et al.; THORNTON's sweep and its loop at 5 degre
 (tools/plots/thornton_loop.py); CHUNG_OOI_4 ... 8 in normalised variables; ROLLING's rates; the
 friction studies' error against step. Then runs tools/bench/dem02.py (with LAMMPS when `lmp` is
 installed: tools/install-deps.sh --bench) for the cost per step, the sweep's wall time and the
-same point run in LAMMPS. What it reads from the CSV files is in report_data.py beside it
+same point run in LAMMPS. `--reuse-runs` rewrites the page and figures from the files of the
+last run in out/report/ without running anything (for editing the text). What it reads from the CSV files is in report_data.py beside it
 (tested by tests/report/test_report_data.py on tests/data/report/).
 """
 import json
@@ -353,7 +354,7 @@ def dem05_section():
 From `DEM05-default.csv` (quantities 1, 3, 5, 6 and 7 of verification/cases/dem05_oblique_impact/README.md),
 rigid-body theory computed here with each point's v_n'/v_n (doc/physics.md section 10), Kharaz,
 Gorham and Salman's nine measured angles read from MFIX's file
-(data/mfix-reference/DEM05_AUTOTEST_POST_ALPHA.dat). vdem's rebound angle is within
+(data/mfix-reference/DEM05_AUTOTEST_POST_ALPHA.dat). vdem's rebound angle of the centre is within
 {s_l['fine']:.2g} deg (LSD) and {s_h['fine']:.2g} deg (Hertz) of the fine integration of the same
 contact at every angle, its spin r w'/v within {max(s_l['spin_fine'], s_h['spin_fine']):.2g}.
 Above {s_l['slide']:.2f} deg the contact slides throughout, and vdem's angle is rigid-body
@@ -718,18 +719,27 @@ def main():
     os.makedirs(SUITE, exist_ok=True)
     # Every case variant's CSV lands beside the summary; a failing case still writes them, and
     # its verdict is what the first section reports.
-    suite_run = run(["verify", "--all", "-q", "--jobs", "2", "--csv", summary_csv], check=False)
-    if suite_run.returncode not in (0, 1):
-        sys.exit(f"make_report.py: vdem verify --all failed: {suite_run.stderr.strip()}")
-    refused = run_studies()
+    # --reuse-runs: rewrite the page and figures from the files of the last run (out/report/),
+    # running nothing; for editing the text. A committed page comes from a run without it.
+    reuse = "--reuse-runs" in sys.argv[1:]
+    refused_json = os.path.join(OUT, "event_rk4_refused.json")
+    if reuse:
+        refused = {tuple(k.split("/")): v for k, v in json.load(open(refused_json)).items()}
+    else:
+        suite_run = run(["verify", "--all", "-q", "--jobs", "2", "--csv", summary_csv], check=False)
+        if suite_run.returncode not in (0, 1):
+            sys.exit(f"make_report.py: vdem verify --all failed: {suite_run.stderr.strip()}")
+        refused = run_studies()
+        json.dump({"/".join(k): v for k, v in refused.items()}, open(refused_json, "w"))
     sections = [rd.suite_tables(rd.rows(summary_csv), rd.rows(os.path.join(SUITE, "summary-points.csv"))),
                 "# Friction and rotation\n\n",
                 dem04_section(), dem05_section(), thornton_section(), chung_ooi_section(),
                 rolling_section(), studies_section(refused), dem02_figures()]
     bench_json = os.path.join(OUT, "dem02_bench.json")
-    subprocess.run([sys.executable, os.path.join(ROOT, "tools", "bench", "dem02.py"), "--json", bench_json]
-                   + ([] if shutil.which("lmp") else ["--no-lammps"]), check=True,
-                   stdout=subprocess.DEVNULL, cwd=ROOT)
+    if not reuse:
+        subprocess.run([sys.executable, os.path.join(ROOT, "tools", "bench", "dem02.py"), "--json", bench_json]
+                       + ([] if shutil.which("lmp") else ["--no-lammps"]), check=True,
+                       stdout=subprocess.DEVNULL, cwd=ROOT)
     sections.append(cost_section(json.load(open(bench_json))))
     head = """# Verification report
 

@@ -42,8 +42,10 @@ def run(args, check=True, timeout=None):
                           stderr=subprocess.PIPE, text=True, cwd=ROOT, timeout=timeout)
 
 
-# event_rk4's runs at the friction studies' points, each at most this long (s): at DEM05's
-# sliding-throughout point it ran for more than 5 minutes once (issue 13's report).
+# event_rk4's runs at the friction studies' points, each at most this long (s), then killed:
+# at DEM05's sliding-throughout point (Hertz-Mindlin, 50 degrees) its first run, at t_c/50, did
+# not finish in 150 s, and `vdem run` of that impact alone did not finish within 10 minutes, nor
+# stop on SIGTERM (which vdem handles between steps): a step that never ends.
 EVENT_RK4_TIMEOUT = 300
 
 

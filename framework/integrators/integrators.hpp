@@ -3,6 +3,7 @@
 // particle state and a callback that re-evaluates accelerations at the current state (Chrono's
 // state interface), never to walls or laws. On entry p.acceleration (and p.angular_acceleration
 // where the particles rotate) holds the rates at (x_n, v_n); on exit, those at the new state.
+#include "base/errors.hpp"
 #include "base/parallel.hpp"
 #include "base/particles.hpp"
 #include "integrators/state.hpp"
@@ -181,6 +182,8 @@ struct AdamsBashforthMfix : Staged<AdamsBashforthMfix> {
 // about 45 RK4 substeps per event.
 struct EventRk4 {
   static constexpr const char* name = "event_rk4";
+  // Events in a row with no progress after which a step is given up (step_with).
+  static constexpr int kMaxStalledEvents = 64;
   // Its stages are not kept: the trapezoid on the step's two ends (second order).
   static constexpr double kRateWeights[3] = {0.5, 0.5, 0.0};
   static constexpr bool staged = false;
@@ -261,6 +264,7 @@ struct EventRk4 {
   void step_with(OdeState& ode, double dt, System& sys) {
     double remaining = dt;
     bool first = true, settled = false;
+    int stalled = 0; // events in a row found at the start of their substep
     while (remaining > 0.0) {
       sys.freeze();
       // On entry the rates are those of the touching set, which is the frozen one; after an
@@ -304,6 +308,18 @@ struct EventRk4 {
       }
       restart();
       rk4<N, H>(ode, hist, hi, sys); // just past the event, the old set continued across it
+      // A set that changes again at once after every freeze (a contact whose mode flips
+      // between sticking and sliding as soon as it is decided) would take ~1e13 substeps: stop.
+      if (hi <= 2e-13 * dt) {
+        if (++stalled >= kMaxStalledEvents)
+          throw InstabilityError(
+              "event_rk4: the contacts changed " + std::to_string(kMaxStalledEvents) +
+              " times in a row at the start of a substep within one step (a contact switching "
+              "between sticking and sliding as soon as its mode is decided), so the step cannot "
+              "advance; integrate this scene with velocity_verlet or symplectic_euler");
+      } else {
+        stalled = 0;
+      }
       remaining -= hi;
       if (remaining <= 1e-13 * dt)
         break;

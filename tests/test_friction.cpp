@@ -9,6 +9,7 @@
 #include "contact/tangential.hpp"
 #include "io/scene_yaml.hpp"
 #include "scene/contact_models.hpp"
+#include "scene/properties.hpp"
 #include "scene/stability.hpp"
 #include "simulation/simulation.hpp"
 #include "test_helpers.hpp"
@@ -17,6 +18,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -607,9 +609,10 @@ end_time: 0.01
   EXPECT_EQ(ok.contact.tangential.damping, 0.25);
 }
 
-TEST(Friction, EventRk4IsRefusedWithRollingResistanceOnly) {
-  // event_rk4 carries the tangential history (below); a rolling law's is not carried, so a
-  // scene with one is refused naming the integrator, and one without is accepted.
+TEST(Friction, EventRk4TakesRollingResistanceButNoEnergyBalanceWithIt) {
+  // event_rk4 carries the tangential history and EPSD's rolling spring in its stages (the
+  // EventRk4Rolling tests below), so both rolling laws are accepted; the energy balance, which
+  // sees none of what the stages carry, is still refused with it, naming the key.
   Scene s = sphere_on_wall(Vec3::UnitZ(), 9.81, "linear", 0.5, 1.0, EndOfContact::Pull);
   s.particles = {{Vec3(0, 0, 0.01), Vec3::Zero(), 2.5e-3, 0}};
   s.integrator = IntegratorKind::EventRk4;
@@ -619,12 +622,15 @@ TEST(Friction, EventRk4IsRefusedWithRollingResistanceOnly) {
   for (RollingLaw law : {RollingLaw::ConstantTorque, RollingLaw::Epsd}) {
     s.contact.rolling.law = law;
     s.contact.rolling.friction = 0.1;
+    s.energy = false;
+    EXPECT_NO_THROW(compose(s));
+    s.energy = true;
     try {
       compose(s);
-      ADD_FAILURE() << "event_rk4 with rolling resistance was accepted";
+      ADD_FAILURE() << "event_rk4 with rolling resistance and energy: true was accepted";
     } catch (const InputError& e) {
-      EXPECT_EQ(e.key(), "integrator");
-      EXPECT_NE(std::string(e.what()).find("rolling"), std::string::npos) << e.what();
+      EXPECT_EQ(e.key(), "energy");
+      EXPECT_NE(std::string(e.what()).find("event_rk4"), std::string::npos) << e.what();
     }
   }
 }
@@ -950,4 +956,171 @@ end_time: 0.01
   EXPECT_EQ(ok.contact.rolling.friction, 0.1);
   EXPECT_EQ(ok.contact.rolling.wall_friction(), 0.2);
   EXPECT_EQ(ok.contact.rolling.damping, 0.3);
+}
+
+// --- event_rk4 with rolling resistance (doc/physics.md sections 3 and 9) --------------------
+
+namespace {
+
+// The scene run by event_rk4 at step dt to `end`.
+Outcome run_event_rk4(Scene s, double dt, double end) {
+  s.integrator = IntegratorKind::EventRk4;
+  s.time_step.value = dt;
+  s.end_time = end;
+  return run_scene(s);
+}
+
+// log2 of the ratios of successive errors at halved steps.
+std::vector<double> observed_orders(const std::vector<double>& e) {
+  std::vector<double> q;
+  for (std::size_t k = 0; k + 1 < e.size(); ++k)
+    q.push_back(std::log2(e[k] / e[k + 1]));
+  return q;
+}
+
+} // namespace
+
+TEST(EventRk4Rolling, EpsdSpringThenCapOfASpinningSphereConvergesAtFourthOrder) {
+  // A sphere spinning in place on a level floor without tangential friction (mu = 0), EPSD
+  // without its dashpot: while the spring sticks, I w' = M and M' = -k_r w, so
+  // w = w0 cos(W t) with W = sqrt(k_r / I) and |M| = I W w0 sin(W t); w0 is chosen so that the
+  // spring reaches its cap mu_r r F_b at W t* = asin(0.8), a stick -> slip switch; then
+  // w = w(t*) - (cap / I)(t - t*). The closed form is exact for the model (F_b = k_n delta0 at
+  // the resting overlap, k_r = 2.25 mu_r^2 r^2 k_n constant for the linear law). event_rk4 at
+  // T/10 ... T/80 (W dt = 0.14 ... 0.017): the error at the end falls as dt^4 (observed order
+  // over each halving above 3.5, as the tangential switch's test asks), so the located switch
+  // costs no order; measured errors are printed.
+  const double mu_r = 0.05, k_n = 1e5, r = 2.5e-3;
+  Scene s = on_slope(0.0, 0.0, RollingLaw::Epsd, mu_r);
+  s.contact.tangential.friction = 0.0;
+  s.contact.rolling.damping = 0.0;
+  const double m = make_particles(s).mass[0], I = 0.4 * m * r * r;
+  const double fb = k_n * (r - s.particles[0].position.z());
+  const double cap = mu_r * r * fb, k_r = 2.25 * mu_r * mu_r * r * r * k_n;
+  const double W = std::sqrt(k_r / I), w0 = cap / (0.8 * I * W);
+  const double t_star = std::asin(0.8) / W, w_star = w0 * std::cos(W * t_star);
+  const double T = t_star + 0.6 * w_star * I / cap; // before the spin stops
+  const auto exact = [&](double t) {
+    return t < t_star ? w0 * std::cos(W * t) : w_star - cap / I * (t - t_star);
+  };
+  s.particles[0].angular_velocity = Vec3(0.0, w0, 0.0);
+  std::vector<double> err;
+  for (int n : {10, 20, 40, 80}) {
+    const Outcome o = run_event_rk4(s, T / n, T);
+    err.push_back(std::abs(o.p.angular_velocity[0].y() - exact(o.time)));
+    std::printf("epsd spin, T/%d: |w - closed form| %.3e rad/s (w0 %.4f)\n", n, err.back(), w0);
+  }
+  for (double q : observed_orders(err))
+    EXPECT_GT(q, 3.5);
+}
+
+TEST(EventRk4Rolling, RollingDownAnInclineConvergesAtFourthOrderWithEitherLaw) {
+  // Rolling down 10 degrees at mu_r = 0.1 < tan(theta): the rolling velocity never passes zero,
+  // so model A's torque keeps its direction and is smooth, and EPSD's spring reaches its cap
+  // (a located switch) after about 1e-7 s and slides on. With the tangential spring's swing
+  // (omega_t = 2.5e4 rad/s) the motion is smooth between those events: against event_rk4 at
+  // T/5120, the error of the speed and the spin at T/40 ... T/320 falls as dt^4 (observed order
+  // over each halving above 3.5; measured 3.9 to 4.9); measured values are printed.
+  const double theta = 10.0 * kPi / 180.0, T = 1e-3;
+  for (RollingLaw law : {RollingLaw::ConstantTorque, RollingLaw::Epsd}) {
+    const Scene s = on_slope(theta, 0.3, law, 0.1); // rolling without slip at 0.3 m/s
+    const Vec3 n = s.walls[0].normal, down = Vec3::UnitY().cross(n), axis = n.cross(down);
+    const Outcome ref = run_event_rk4(s, T / 5120, T);
+    std::vector<double> ev, ew;
+    for (int k : {40, 80, 160, 320}) {
+      const Outcome o = run_event_rk4(s, T / k, T);
+      ev.push_back(std::abs((o.p.velocity[0] - ref.p.velocity[0]).dot(down)));
+      ew.push_back(std::abs((o.p.angular_velocity[0] - ref.p.angular_velocity[0]).dot(axis)));
+      std::printf("%s incline, T/%d: |u - ref| %.3e m/s, |w - ref| %.3e rad/s\n",
+                  law == RollingLaw::Epsd ? "epsd" : "constant torque", k, ev.back(), ew.back());
+    }
+    // The speed's error at T/320 is 2e-14 to 5e-14 m/s, at rounding (1e-16 of 0.3 m/s over
+    // some 1,300 stages): its order is asserted over the halvings to T/160 only.
+    const std::vector<double> qv = observed_orders(ev), qw = observed_orders(ew);
+    for (std::size_t k = 0; k < qw.size(); ++k) {
+      if (k + 1 < qv.size()) {
+        EXPECT_GT(qv[k], 3.5) << k;
+      }
+      EXPECT_GT(qw[k], 3.5) << k;
+    }
+  }
+}
+
+TEST(EventRk4Rolling, ConstantTorqueIsExactUntilTheSpinStopsThenWithinAKick) {
+  // Model A on a sphere spinning in place (mu = 0): the torque mu_r r F_b is constant while the
+  // spin lasts, so RK4 integrates w = w0 - (5/2) mu_r g t / r exactly (rounding: 1e-12 rad/s).
+  // The torque jumps where w_r passes zero, which event_rk4 does not locate (no state to switch;
+  // doc/physics.md section 3). In the step where 0 < w < kick = M dt / I its stages see the
+  // signs +, +, +, - (w - kick < 0 at the last), so w falls by 2/3 kick, to within half a kick
+  // of zero; from there on the stages see -, +, -, + (w -+ kick/2 straddle zero), whose weights
+  // 1, 2, 2, 1 cancel: the spin stays where it is, below half a kick, for good. An error
+  // proportional to the step (first order), held still rather than chattering. Checked at
+  // three steps: before the stop exact to rounding (1e-12 rad/s), after it constant and below
+  // kick / 2.
+  const double mu_r = 0.05, k_n = 1e5, r = 2.5e-3, w0 = 0.5;
+  Scene s = on_slope(0.0, 0.0, RollingLaw::ConstantTorque, mu_r);
+  s.contact.tangential.friction = 0.0;
+  s.particles[0].angular_velocity = Vec3(0.0, w0, 0.0);
+  const double m = make_particles(s).mass[0], I = 0.4 * m * r * r;
+  const double cap = mu_r * r * k_n * (r - s.particles[0].position.z());
+  const double t_stop = w0 * I / cap, T = 1.5 * t_stop;
+  for (double dt : {1e-5, 5e-6, 2.5e-6}) {
+    Scene run = s;
+    run.integrator = IntegratorKind::EventRk4;
+    run.time_step.value = dt;
+    run.end_time = T;
+    Simulation sim = compose(run);
+    double worst_before = 0.0, worst_after = 0.0, first_after = 0.0, drift_after = 0.0;
+    std::visit(
+        [&](auto& e) {
+          e.run(T, [&](const auto& eng) {
+            const double w = eng.particles().angular_velocity[0].y(), t = eng.time();
+            if (t < t_stop - dt)
+              worst_before = std::max(worst_before, std::abs(w - (w0 - cap / I * t)));
+            else if (t > t_stop + dt) {
+              if (first_after == 0.0)
+                first_after = w;
+              worst_after = std::max(worst_after, std::abs(w));
+              drift_after = std::max(drift_after, std::abs(w - first_after));
+            }
+            return true;
+          });
+        },
+        sim);
+    const double kick = cap * dt / I;
+    std::printf("constant torque spin, dt %g: before the stop %.2e rad/s, after it %.3f kicks "
+                "(kick %.3e rad/s)\n",
+                dt, worst_before, worst_after / kick, kick);
+    EXPECT_LT(worst_before, 1e-12);
+    EXPECT_LT(worst_after, 0.5 * kick);
+    EXPECT_LE(drift_after, 1e-12) << "the spin is held still";
+  }
+}
+
+TEST(EventRk4Rolling, TheThreeSearchesGiveTheSameTrajectoryToTheLastBit) {
+  // The rolling springs are written back to the tables with the tangential ones, keyed by ids:
+  // the three searches agree bit for bit under event_rk4 with either rolling law.
+  for (RollingLaw law : {RollingLaw::Epsd, RollingLaw::ConstantTorque}) {
+    const auto box = [&](NeighborMethod method) {
+      Scene s = frictional_box(method);
+      s.integrator = IntegratorKind::EventRk4;
+      s.contact.rolling = {law, 0.1, std::numeric_limits<double>::quiet_NaN(),
+                           law == RollingLaw::Epsd ? 0.3 : 0.0};
+      s.end_time = 0.03;
+      return s;
+    };
+    const Outcome ref = run_scene(box(NeighborMethod::AllPairs));
+    int touching = 0;
+    for (int c : ref.p.contacts)
+      touching += c;
+    std::printf("touching contacts at the end: %d\n", touching);
+    EXPECT_GE(touching, 2); // spheres on the floor (measured 2 with EPSD)
+    for (NeighborMethod m : {NeighborMethod::CellList, NeighborMethod::VerletList}) {
+      const Outcome o = run_scene(box(m));
+      for (std::size_t i = 0; i < ref.p.size(); ++i) {
+        ASSERT_EQ(o.p.position[i], ref.p.position[i]) << "particle " << i;
+        ASSERT_EQ(o.p.angular_velocity[i], ref.p.angular_velocity[i]) << "particle " << i;
+      }
+    }
+  }
 }

@@ -217,6 +217,8 @@ public:
   // it: an explicit instantiation of the class (simulation.cpp) then leaves them out for the
   // others, which clang 14 does not do for a constrained non-template member.
   static constexpr bool kCarries = Model::carries_tangential_history;
+  // With it, a rolling law's: EPSD's spring m_k as a second block of the frozen history.
+  static constexpr bool kRolls = kCarries && Model::carries_rolling_history;
 
   // dt: the step, over which a model with history advances it at each evaluation.
   ContactForces(Model pair_model, Model wall_model, std::vector<PlaneWall> walls, Vec3 gravity,
@@ -545,9 +547,18 @@ private:
                                            std::uint8_t code, std::size_t slot) {
     if (code == kClamped) { // no normal force, so no friction: the history rests
       frozen_xi_rate_[slot].setZero();
+      if constexpr (kRolls)
+        frozen_xi_rate_[slots_ + slot].setZero();
       return {};
     }
     const FrozenTangential f{frozen_xi_[slot], frozen_u_[slot], frozen_slides_[slot] != 0};
+    if constexpr (kRolls) {
+      ContactResult out = model.evaluate_frozen(g, f, frozen_xi_rate_[slot]);
+      const std::size_t r = slots_ + slot;
+      const FrozenTangential fr{frozen_xi_[r], frozen_u_[r], frozen_slides_[r] != 0};
+      model.add_frozen_rolling(g, fr, frozen_xi_rate_[r], out);
+      return out;
+    }
     return model.evaluate_frozen(g, f, frozen_xi_rate_[slot]);
   }
 
@@ -587,6 +598,10 @@ private:
       g.lever_i = p.radius[i] - 0.5 * g.overlap;
       g.relative_velocity = vi + wi.cross(-g.lever_i * g.normal);
       g.pair = wall_pair(p, i);
+      if constexpr (Model::has_rolling) {
+        g.rolling_velocity = wi;
+        g.rolling_inertia = 1.4 * p.mass[i] * p.radius[i] * p.radius[i];
+      }
       return g;
     }
     const std::size_t j = jw;
@@ -599,6 +614,11 @@ private:
     g.relative_velocity = vi - (p.velocity[j] + tau * p.acceleration[j]) +
                           wi.cross(-g.lever_i * g.normal) - spin(j).cross(g.lever_j * g.normal);
     g.pair = particle_pair(p, i, j);
+    if constexpr (Model::has_rolling) {
+      g.rolling_velocity = wi - spin(j);
+      g.rolling_inertia = 1.0 / (1.0 / (1.4 * p.mass[i] * p.radius[i] * p.radius[i]) +
+                                 1.0 / (1.4 * p.mass[j] * p.radius[j] * p.radius[j]));
+    }
     return g;
   }
 
@@ -612,6 +632,8 @@ private:
                                         std::size_t i, std::size_t jw, const Vec3& u) const {
     const ContactGeometry g0 = moved_geometry(p, wall, i, jw, 0.0);
     const auto t0 = model.trial(g0, Vec3::Zero());
+    if (!(t0.cap > 0.0)) // no friction (mu = 0): the contact slides at zero force for good
+      return 0.0;
     const Vec3 held = history_holding(t0.springs, t0.cap * into_tangent_plane(u, g0.normal), t0.vt);
     const double tau = 1e-6 * step_;
     const auto margin = [&](double s) {
@@ -620,6 +642,31 @@ private:
     };
     return (margin(tau) - margin(-tau)) / (2.0 * tau);
   }
+  // The same for a rolling spring (EPSD) at its cap along u: the rate of |m_k| - mu_r R* F_b,
+  // m_k held at the cap and moving as in sticking (m_k' = -k_r w_r).
+  template <bool kOn = kRolls>
+  requires kOn double roll_margin_rate(const Particles& p, const Model& model, bool wall,
+                                       std::size_t i, std::size_t jw, const Vec3& u) const {
+    const ContactGeometry g0 = moved_geometry(p, wall, i, jw, 0.0);
+    const auto t0 = model.rolling_trial(g0, Vec3::Zero());
+    if (!(t0.cap > 0.0))
+      return 0.0;
+    const Vec3 held = t0.cap * into_tangent_plane(u, g0.normal);
+    const double tau = 1e-6 * step_;
+    const auto margin = [&](double s) {
+      const auto t = model.rolling_trial(moved_geometry(p, wall, i, jw, s), held + s * t0.rate);
+      return t.m_k.norm() - t.cap;
+    };
+    return (margin(tau) - margin(-tau)) / (2.0 * tau);
+  }
+  // Whether a model's rolling law has a spring whose mode event_rk4 follows (EPSD); the
+  // constant torque has no state.
+  static bool rolling_spring(const Model& model) {
+    if constexpr (kRolls)
+      return model.rolling.has_spring();
+    else
+      return false;
+  }
 
   // At freeze(): each acting contact's history into frozen_xi_ and its rate, and its mode: it
   // slides if its trial force exceeds the limit (the history is then reset to the limit's), or
@@ -627,11 +674,13 @@ private:
   template <bool kOn = kCarries>
   requires kOn void load_frozen_history(const Particles& p) {
     wall_slots_ = search_ ? wall_candidates_.size() : p.size() * planes_.size();
-    const std::size_t slots = wall_slots_ + (search_ ? search_->pairs().neighbors.size() : 0);
-    frozen_xi_.assign(slots, Vec3::Zero());
-    frozen_xi_rate_.assign(slots, Vec3::Zero());
-    frozen_u_.assign(slots, Vec3::Zero());
-    frozen_slides_.assign(slots, 0);
+    slots_ = wall_slots_ + (search_ ? search_->pairs().neighbors.size() : 0);
+    // With a rolling law, its slots follow the tangential ones: slots_ + slot.
+    const std::size_t blocks = kRolls ? 2 : 1;
+    frozen_xi_.assign(blocks * slots_, Vec3::Zero());
+    frozen_xi_rate_.assign(blocks * slots_, Vec3::Zero());
+    frozen_u_.assign(blocks * slots_, Vec3::Zero());
+    frozen_slides_.assign(blocks * slots_, 0);
     for_each_entry(
         p, [&](std::size_t slot, bool wall, std::size_t entry, std::size_t i, std::size_t jw) {
           ContactHistory<State>& h = wall ? wall_history_ : pair_history_;
@@ -640,7 +689,29 @@ private:
             h.end(entry);
             return;
           }
-          Vec3 xi = h.begin(entry).tangential.xi;
+          State& state = h.begin(entry);
+          Vec3 xi = state.tangential.xi;
+          if constexpr (kRolls) {
+            Vec3 mk = state.rolling.m_k;
+            const Model& model = wall ? wall_model_ : pair_model_;
+            const std::size_t r = slots_ + slot;
+            if (code == kActs && rolling_spring(model)) {
+              const auto t = model.rolling_trial(moved_geometry(p, wall, i, jw, 0.0), mk);
+              mk = t.m_k;
+              const double m = mk.norm();
+              const Vec3 u = m > 0.0 ? Vec3(mk / m) : Vec3::Zero();
+              bool slides = m > t.cap * (1.0 + kCapBand);
+              if (!slides && m > 0.0 && m >= t.cap * (1.0 - kCapBand))
+                slides = roll_margin_rate(p, model, wall, i, jw, u) > 0.0;
+              if (slides) {
+                mk = t.cap * u;
+                frozen_u_[r] = u;
+                frozen_slides_[r] = 1;
+              }
+              frozen_xi_rate_[r] = t.rate;
+            }
+            frozen_xi_[r] = mk;
+          }
           if (code == kActs) {
             const Model& model = wall ? wall_model_ : pair_model_;
             const auto t = model.trial(moved_geometry(p, wall, i, jw, 0.0), xi);
@@ -666,18 +737,29 @@ private:
   template <bool kOn = kCarries>
   requires kOn bool mode_changed(const Particles& p) const {
     bool any = false;
-    for_each_entry(
-        p, [&](std::size_t slot, bool wall, std::size_t entry, std::size_t i, std::size_t jw) {
-          if (any || (wall ? wall_active_[entry] : pair_active_[entry]) != kActs)
-            return;
-          const Model& model = wall ? wall_model_ : pair_model_;
-          if (frozen_slides_[slot]) {
-            any = slide_margin_rate(p, model, wall, i, jw, frozen_u_[slot]) < 0.0;
-          } else {
-            const auto t = model.trial(moved_geometry(p, wall, i, jw, 0.0), frozen_xi_[slot]);
-            any = t.force.norm() > t.cap * (1.0 + kCapBand);
-          }
-        });
+    for_each_entry(p, [&](std::size_t slot, bool wall, std::size_t entry, std::size_t i,
+                          std::size_t jw) {
+      if (any || (wall ? wall_active_[entry] : pair_active_[entry]) != kActs)
+        return;
+      const Model& model = wall ? wall_model_ : pair_model_;
+      if (frozen_slides_[slot]) {
+        any = slide_margin_rate(p, model, wall, i, jw, frozen_u_[slot]) < 0.0;
+      } else {
+        const auto t = model.trial(moved_geometry(p, wall, i, jw, 0.0), frozen_xi_[slot]);
+        any = t.force.norm() > t.cap * (1.0 + kCapBand);
+      }
+      if constexpr (kRolls) {
+        const std::size_t r = slots_ + slot;
+        if (any || !rolling_spring(model))
+          return;
+        if (frozen_slides_[r]) {
+          any = roll_margin_rate(p, model, wall, i, jw, frozen_u_[r]) < 0.0;
+        } else {
+          const auto t = model.rolling_trial(moved_geometry(p, wall, i, jw, 0.0), frozen_xi_[r]);
+          any = t.m_k.norm() > t.cap * (1.0 + kCapBand);
+        }
+      }
+    });
     return any;
   }
 
@@ -687,26 +769,44 @@ private:
   // updated once per substep).
   void write_back_frozen_history(const Particles& p) override {
     if constexpr (kCarries) {
-      for_each_entry(
-          p, [&](std::size_t slot, bool wall, std::size_t entry, std::size_t i, std::size_t jw) {
-            const std::uint8_t code = wall ? wall_active_[entry] : pair_active_[entry];
-            if (code == kApart)
-              return;
-            Vec3 xi = frozen_xi_[slot];
-            if (code == kActs) {
-              const Model& model = wall ? wall_model_ : pair_model_;
-              const ContactGeometry g = moved_geometry(p, wall, i, jw, 0.0);
-              const auto t = model.trial(g, xi);
-              xi = t.xi;
-              if (frozen_slides_[slot]) {
-                const double f = t.force.norm();
-                const Vec3 u =
-                    f > 0.0 ? Vec3(t.force / f) : into_tangent_plane(frozen_u_[slot], g.normal);
-                xi = history_holding(t.springs, t.cap * u, t.vt);
-              }
+      for_each_entry(p, [&](std::size_t slot, bool wall, std::size_t entry, std::size_t i,
+                            std::size_t jw) {
+        const std::uint8_t code = wall ? wall_active_[entry] : pair_active_[entry];
+        if (code == kApart)
+          return;
+        Vec3 xi = frozen_xi_[slot];
+        if (code == kActs) {
+          const Model& model = wall ? wall_model_ : pair_model_;
+          const ContactGeometry g = moved_geometry(p, wall, i, jw, 0.0);
+          const auto t = model.trial(g, xi);
+          xi = t.xi;
+          if (frozen_slides_[slot]) {
+            const double f = t.force.norm();
+            const Vec3 u =
+                f > 0.0 ? Vec3(t.force / f) : into_tangent_plane(frozen_u_[slot], g.normal);
+            xi = history_holding(t.springs, t.cap * u, t.vt);
+          }
+        }
+        State& state = (wall ? wall_history_ : pair_history_).begin(entry);
+        state.tangential.xi = xi;
+        if constexpr (kRolls) {
+          // The rolling spring likewise: sliding, at the cap along the direction its
+          // integrated trial has reached.
+          const std::size_t r = slots_ + slot;
+          Vec3 mk = frozen_xi_[r];
+          const Model& model = wall ? wall_model_ : pair_model_;
+          if (code == kActs && rolling_spring(model)) {
+            const ContactGeometry g = moved_geometry(p, wall, i, jw, 0.0);
+            const auto t = model.rolling_trial(g, mk);
+            mk = t.m_k;
+            if (frozen_slides_[r]) {
+              const double m = mk.norm();
+              mk = t.cap * (m > 0.0 ? Vec3(mk / m) : into_tangent_plane(frozen_u_[r], g.normal));
             }
-            (wall ? wall_history_ : pair_history_).begin(entry).tangential.xi = xi;
-          });
+          }
+          state.rolling.m_k = mk;
+        }
+      });
     } else {
       (void)p;
     }
@@ -1002,6 +1102,7 @@ private:
   // frozen contact's slide direction and mode.
   double step_ = 0.0;
   std::size_t wall_slots_ = 0;
+  std::size_t slots_ = 0; // every entry's; with a rolling law, its block starts here
   std::vector<Vec3> frozen_u_;
   std::vector<std::uint8_t> frozen_slides_;
   mutable std::vector<std::uint8_t> wall_now_, pair_now_; // scratch for changed()

@@ -269,10 +269,14 @@ struct ContactModel {
   }
 
   // What event_rk4 carries of a contact's history: a tangential law with a state that says its
-  // spring and dashpot (springs()); a rolling law's is not carried, and compose refuses
-  // event_rk4 with one.
+  // spring and dashpot (springs()), and with it a rolling law that gives its frozen torque
+  // (RollingResistance::frozen_torque), or none.
+  static constexpr bool carries_rolling_history =
+      has_rolling && requires(const Rolling& r, const ContactGeometry& g, const Vec3& v, Vec3& o) {
+    { r.frozen_torque(g, 0.0, v, v, false, o) } -> std::same_as<Vec3>;
+  };
   static constexpr bool carries_tangential_history =
-      Tangential::has_state && !has_rolling &&
+      Tangential::has_state && (!has_rolling || carries_rolling_history) &&
       requires(const Tangential& t, const ContactGeometry& g) {
     { t.springs(g) } -> std::same_as<SpringDashpot>;
   };
@@ -313,6 +317,31 @@ struct ContactModel {
     }
     add_tangential_force(g, ft, out);
     return out;
+  }
+
+  // The rolling spring of a frozen contact (EPSD) at geometry g with history mk, the normal
+  // force continued: mk in the tangent plane at its length, the cap mu_r R* F_b and the rate
+  // -k_r w_r.
+  struct RollingTrial {
+    Vec3 m_k;   // N m
+    double cap; // N m
+    Vec3 rate;  // N m / s
+  };
+  RollingTrial rolling_trial(const ContactGeometry& g,
+                             const Vec3& mk) const requires carries_rolling_history {
+    const double fn = normal.unclamped_force(g.overlap, g.normal_rate(), g.pair);
+    const Vec3 in_plane = into_tangent_plane(mk, g.normal);
+    return {in_plane, rolling.mu_r * g.pair.r_eff * friction_bound(g, fn),
+            -rolling.rolling_stiffness(g) * Rolling::rolling_in_plane(g)};
+  }
+  // Adds the frozen rolling torque of its mode (f: the spring m_k, the slide's direction u) to
+  // out as a couple; mk_rate receives the spring's rate.
+  void add_frozen_rolling(const ContactGeometry& g, const FrozenTangential& f, Vec3& mk_rate,
+                          ContactResult& out) const requires carries_rolling_history {
+    const double fn = normal.unclamped_force(g.overlap, g.normal_rate(), g.pair);
+    const Vec3 m = rolling.frozen_torque(g, friction_bound(g, fn), f.xi, f.u, f.slides, mk_rate);
+    out.torque_i += m;
+    out.torque_j -= m;
   }
 
   // The stiffest linear mode of this contact: the normal one, or a faster tangential one.

@@ -234,6 +234,37 @@ struct RollingResistance {
     out.torque_i += m;
     out.torque_j -= m;
   }
+  // Whether the law keeps a spring (EPSD), whose mode event_rk4 follows; the constant torque
+  // has no state.
+  bool has_spring() const { return kind == RollingKind::Epsd; }
+  // The relative rolling in the tangent plane (its twisting part along n removed).
+  static Vec3 rolling_in_plane(const ContactGeometry& g) {
+    return g.rolling_velocity - g.rolling_velocity.dot(g.normal) * g.normal;
+  }
+  // The torque of a frozen contact for event_rk4 (doc/physics.md section 3), with the bound of
+  // the continued normal force. ConstantTorque: the law itself at this geometry (it has no
+  // state; its jump where w_r passes zero is not located). Epsd: sticking, the spring m_k
+  // (taken into the tangent plane at its length) and the dashpot, without the cap; sliding, the
+  // cap along u (the dashpot off, as the law has it at its limit). mk_rate receives the
+  // spring's rate, -k_r w_r, in either mode (sliding, the spring is reset at the write-back).
+  Vec3 frozen_torque(const ContactGeometry& g, double bound, const Vec3& mk, const Vec3& u,
+                     bool slides, Vec3& mk_rate) const {
+    const Vec3 wr = rolling_in_plane(g);
+    const double cap = mu_r * g.pair.r_eff * bound;
+    if (kind == RollingKind::ConstantTorque) {
+      mk_rate.setZero();
+      const double w = wr.norm();
+      return w > 0.0 ? Vec3(-cap / w * wr) : Vec3::Zero();
+    }
+    const double kr = rolling_stiffness(g);
+    mk_rate = -kr * wr;
+    if (slides)
+      return cap * into_tangent_plane(u, g.normal);
+    Vec3 m = into_tangent_plane(mk, g.normal);
+    if (damping > 0.0)
+      m -= damping * 2.0 * std::sqrt(g.rolling_inertia * kr) * wr;
+    return m;
+  }
   // k_r = 2.25 mu_r^2 R*^2 k_n, k_n the normal law's tangent stiffness at this overlap.
   double rolling_stiffness(const ContactGeometry& g) const {
     const double kn =

@@ -78,21 +78,16 @@ Simulation compose(const Scene& scene) {
                        "the energy balance does not include the work of a gas");
     if (forces->has_history() && scene.integrator == IntegratorKind::EventRk4)
       throw InputError(scene.source, "energy",
-                       "the energy balance does not follow event_rk4's tangential history "
+                       "the energy balance does not follow event_rk4's contact history "
                        "(its stages carry it, the accounting sees none); choose another "
                        "integrator, or energy: false");
     forces->enable_energy_accounting();
   }
-  if (forces->has_history() && scene.integrator == IntegratorKind::EventRk4) {
-    // event_rk4 integrates the tangential displacement with the stages; not the rolling laws'
-    // state (model C's spring, whose limit is another switch) nor model A's torque, whose sign
-    // flips with the rolling direction (a jump it does not locate).
-    if (scene.contact.rolling.law != RollingLaw::None)
-      throw InputError(scene.source, "integrator",
-                       "event_rk4 does not carry rolling resistance (contact.rolling); choose "
-                       "another integrator, or no rolling law");
+  // event_rk4 integrates the contacts' histories with its stages: the tangential displacement
+  // and EPSD's rolling spring, each with its switches located as events (doc/physics.md
+  // section 3); model A's torque has no state and is evaluated as it is at each stage.
+  if (forces->has_history() && scene.integrator == IntegratorKind::EventRk4)
     forces->carry_history_in_integrator();
-  }
   if (forces->exerts_torque()) {
     particles.enable_rotation();
     for (std::size_t i = 0; i < scene.particles.size(); ++i)

@@ -48,6 +48,9 @@ variants:
     up: [1.0, -2.0, 2.0]    # the same planes turned: gravity along -(1, -2, 2) / 3
   gravity_x:
     up: [-1.0, 0.0, 0.0]    # gravity along +x
+  event_rk4:
+    integrator: event_rk4   # EPSD's spring carried in the stages, its cap's switches located;
+                            # model A's torque as it is at each stage (README)
 points:
   - {label: spin.constant_torque, motion: spin, law: constant_torque, mu_r: 0.05, end: 0.016}
   - {label: spin.epsd, motion: spin, law: epsd, mu_r: 0.05, end: 0.016}

@@ -172,7 +172,18 @@ public:
       u.w0 = spin_speed;
       u.rate = -2.5 * u.mu_r * u.g / r; // I w' = -M, M = mu_r r m g
       u.rate_rigid = u.rate;
-      u.allowance = u.epsd ? lag(u.w0) / I : 0.0;
+      // Exactly: while the spring sticks, I w' = M_k, M_k' = -k_r w, so w = w0 cos(W t),
+      // W = sqrt(k_r / I); it reaches the cap at sin(x) = M / (I W w0), x = W t*, and from
+      // there the spin lags w0 - (M / I) t by w0 (x sin x - (1 - cos x)), which is
+      // M tau / (2 I) (1 + x^2 / 12 + ...): the linear form is short by x^2 / 12 (2.3e-5 here,
+      // which event_rk4 resolves), plus spin_rad_s of rounding.
+      if (u.epsd) {
+        const double W = std::sqrt(k_r / I);
+        const double x = std::asin(std::min(1.0, torque / (I * W * u.w0)));
+        u.allowance = u.w0 * (x * std::sin(x) - (1.0 - std::cos(x))) + u.tol_spin;
+      } else {
+        u.allowance = 0.0;
+      }
       p.angular_velocity = u.w0 * u.axis;
       break;
     case Motion::Roll:

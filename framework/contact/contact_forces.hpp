@@ -96,10 +96,11 @@ public:
 
   // For event_rk4 with a tangential history (carry_history_in_integrator): the frozen
   // contacts' tangential displacements, one per list entry, as a first-order pair of the ODE
-  // (value xi, rate v_t) that its RK4 stages advance. While frozen, a stick -> slip or slip ->
-  // stick switch of a contact also counts as changed(); the values are written back to the
-  // ContactHistory tables at the next freeze() and at unfreeze(). An unfrozen evaluation then
-  // advances no history (its step is 0): only the stages do.
+  // (value xi, rate v_t) that its RK4 stages advance; with a rolling law, a second block of as
+  // many slots after it holds EPSD's spring (value m_k, rate -k_r w_r). While frozen, a stick ->
+  // slip or slip -> stick switch of either also counts as changed(); the values are written
+  // back to the ContactHistory tables at the next freeze() and at unfreeze(). An unfrozen
+  // evaluation then advances no history (its step is 0): only the stages do.
   virtual void carry_history_in_integrator() {}
   bool integrator_carries_history() const { return integrator_carries_history_; }
   std::vector<Vec3>* frozen_history() { return &frozen_xi_; }

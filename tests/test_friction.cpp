@@ -6,6 +6,7 @@
 // momentum and angular momentum, energy that never grows, walls as infinitely heavy spheres, and
 // the three neighbour searches giving the same trajectory to the last bit.
 #include "analytic/oblique_impact.hpp"
+#include "base/errors.hpp"
 #include "contact/tangential.hpp"
 #include "io/scene_yaml.hpp"
 #include "scene/contact_models.hpp"
@@ -21,6 +22,7 @@
 #include <limits>
 #include <numbers>
 #include <string>
+#include <variant>
 #include <vector>
 
 using namespace vdem;
@@ -782,6 +784,38 @@ TEST(EventRk4Friction, TheThreeSearchesGiveTheSameTrajectoryToTheLastBit) {
       ASSERT_EQ(o.p.angular_velocity[i], ref.p.angular_velocity[i]) << "particle " << i;
     }
   }
+}
+
+TEST(EventRk4Friction, AStepWhoseContactFlipsModeAtOnceStopsWithAMessageInsteadOfHanging) {
+  // DEM05's alumina sphere, Hertz + Mindlin, striking a floor at 50 degrees: its contact's
+  // stick/slip mode changes again as soon as each substep decides it, so every event is found
+  // at the start of its substep and the step advanced by ~1e-13 of itself per event (it ran for
+  // ten minutes on its first contact step, deaf to SIGTERM). The step now gives up after 64
+  // such events in a row with an InstabilityError (exit 3 in `vdem run`). What to do instead at
+  // such a contact is open (doc/physics.md section 3); what must not happen is a hang.
+  const std::string text = R"(gravity: [0, 0, 0]
+materials: [{name: alumina, density: 4000, youngs_modulus: 3.8e11, poisson_ratio: 0.23}]
+contact: {law: hertz, e_n: 1.0, tangential: {law: mindlin, friction: 0.092}}
+walls: [{plane: {point: [0, 0, 0], normal: [0, 0, 1]}}]
+particles: [{position: [0, 0, 0.00251], velocity: [2.98756, 0, -2.50687], radius: 0.0025,
+             material: alumina}]
+integrator: event_rk4
+time_step: {value: 2.56e-7}
+end_time: 3.0e-5
+)";
+  Simulation sim = compose(parse_scene(text, "mindlin50.yaml"));
+  try {
+    std::visit([](auto& e) { e.run(3.0e-5); }, sim);
+    FAIL() << "expected the step to be given up";
+  } catch (const InstabilityError& e) {
+    EXPECT_NE(std::string(e.what()).find("changed 64 times in a row"), std::string::npos)
+        << e.what();
+  }
+  // The same impact under velocity Verlet runs through.
+  Scene vv = parse_scene(text, "mindlin50.yaml");
+  vv.integrator = IntegratorKind::VelocityVerlet;
+  Simulation ok = compose(vv);
+  EXPECT_NO_THROW(std::visit([](auto& e) { e.run(3.0e-5); }, ok));
 }
 
 TEST(Friction, HertzStepFromAFractionOfTheFastestImpactsCollisionTime) {

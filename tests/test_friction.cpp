@@ -763,6 +763,27 @@ TEST(EventRk4Friction, ObliqueImpactThatSticksConvergesToTheRk4ReferenceAtFourth
   }
 }
 
+namespace {
+
+// box(method) run with each neighbour search: the cell list's and the Verlet list's runs end
+// where the all-pairs run does, positions and spins to the last bit; `touching` is the
+// all-pairs run's number of touching contacts at the end.
+template <class Box> void expect_every_search_gives_the_same_run(const Box& box, int& touching) {
+  const Outcome ref = run_scene(box(NeighborMethod::AllPairs));
+  touching = 0;
+  for (int c : ref.p.contacts)
+    touching += c;
+  for (NeighborMethod m : {NeighborMethod::CellList, NeighborMethod::VerletList}) {
+    const Outcome o = run_scene(box(m));
+    for (std::size_t i = 0; i < ref.p.size(); ++i) {
+      ASSERT_EQ(o.p.position[i], ref.p.position[i]) << "particle " << i;
+      ASSERT_EQ(o.p.angular_velocity[i], ref.p.angular_velocity[i]) << "particle " << i;
+    }
+  }
+}
+
+} // namespace
+
 TEST(EventRk4Friction, TheThreeSearchesGiveTheSameTrajectoryToTheLastBit) {
   // The frozen contacts' histories are written back to the tables keyed by ids, which survive
   // every rebuild: under event_rk4 too the three searches agree bit for bit.
@@ -772,18 +793,9 @@ TEST(EventRk4Friction, TheThreeSearchesGiveTheSameTrajectoryToTheLastBit) {
     s.end_time = 0.03;
     return s;
   };
-  const Outcome ref = run_scene(box(NeighborMethod::AllPairs));
   int touching = 0;
-  for (int c : ref.p.contacts)
-    touching += c;
+  expect_every_search_gives_the_same_run(box, touching);
   EXPECT_GT(touching, 4); // spheres on the floor and on each other (measured 6)
-  for (NeighborMethod m : {NeighborMethod::CellList, NeighborMethod::VerletList}) {
-    const Outcome o = run_scene(box(m));
-    for (std::size_t i = 0; i < ref.p.size(); ++i) {
-      ASSERT_EQ(o.p.position[i], ref.p.position[i]) << "particle " << i;
-      ASSERT_EQ(o.p.angular_velocity[i], ref.p.angular_velocity[i]) << "particle " << i;
-    }
-  }
 }
 
 TEST(EventRk4Friction, AStepWhoseContactFlipsModeAtOnceStopsWithAMessageInsteadOfHanging) {
@@ -1143,18 +1155,9 @@ TEST(EventRk4Rolling, TheThreeSearchesGiveTheSameTrajectoryToTheLastBit) {
       s.end_time = 0.03;
       return s;
     };
-    const Outcome ref = run_scene(box(NeighborMethod::AllPairs));
     int touching = 0;
-    for (int c : ref.p.contacts)
-      touching += c;
+    expect_every_search_gives_the_same_run(box, touching);
     std::printf("touching contacts at the end: %d\n", touching);
     EXPECT_GE(touching, 2); // spheres on the floor (measured 2 with EPSD)
-    for (NeighborMethod m : {NeighborMethod::CellList, NeighborMethod::VerletList}) {
-      const Outcome o = run_scene(box(m));
-      for (std::size_t i = 0; i < ref.p.size(); ++i) {
-        ASSERT_EQ(o.p.position[i], ref.p.position[i]) << "particle " << i;
-        ASSERT_EQ(o.p.angular_velocity[i], ref.p.angular_velocity[i]) << "particle " << i;
-      }
-    }
   }
 }

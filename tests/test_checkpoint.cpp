@@ -233,10 +233,6 @@ Engine<AdamsBashforthMfix> history_engine() {
   return Engine<AdamsBashforthMfix>(std::move(p), std::move(forces), dt, EngineLimits{});
 }
 
-const ContactForces<HistoryModel>& f_of(const Engine<AdamsBashforthMfix>& e) {
-  return dynamic_cast<const ContactForces<HistoryModel>&>(e.forces());
-}
-
 } // namespace
 
 TEST(Checkpoint, ContactHistoryRotationAndAdamsBashforthRatesSurviveAResume) {
@@ -252,15 +248,31 @@ TEST(Checkpoint, ContactHistoryRotationAndAdamsBashforthRatesSurviveAResume) {
   long k = draw_step(test_seed("history"), last);
   Engine<AdamsBashforthMfix> first = history_engine();
   run_to(first, k);
-  // Stopped where some contact carries a history (the first such step from the one drawn), so
-  // that losing it would show.
+  // Stopped where some contact carries a history that is not zero and still touches at the
+  // next step (the first such step from the one drawn; `ahead` runs one step in front), so that
+  // losing it would show: a contact that has just begun has a zero history, and one that ends at
+  // the next step never uses its history again (VDEM_TEST_SEED=2369472115 drew such a step).
+  Engine<AdamsBashforthMfix> ahead = history_engine();
+  run_to(ahead, k + 1);
   const auto carried = [&] {
-    return f_of(first).pair_history().active_contacts() +
-           f_of(first).wall_history().active_contacts();
+    const std::vector<HistoryTable> now = first.state().contact_history;
+    const std::vector<HistoryTable> next = ahead.state().contact_history;
+    for (std::size_t t = 0; t < now.size(); ++t)
+      for (std::size_t c = 0; c < now[t].keys.size(); ++c) {
+        bool nonzero = false;
+        for (std::size_t d = 0; d < now[t].doubles_per_state; ++d)
+          nonzero = nonzero || now[t].states[c * now[t].doubles_per_state + d] != 0.0;
+        for (std::size_t n = 0; nonzero && n < next[t].keys.size(); ++n)
+          if (next[t].keys[n] == now[t].keys[c] && next[t].touching[n])
+            return true;
+      }
+    return false;
   };
-  while (carried() == 0 && k < last - 1)
+  while (!carried() && k < last - 2) {
     run_to(first, ++k);
-  ASSERT_GT(carried(), 0u);
+    run_to(ahead, k + 1);
+  }
+  ASSERT_TRUE(carried());
   const EngineState state = first.state();
   ASSERT_EQ(state.contact_history.size(), 2u);
   ASSERT_EQ(state.contact_history[0].doubles_per_state, 4u); // Vec3 + double

@@ -798,13 +798,14 @@ TEST(EventRk4Friction, TheThreeSearchesGiveTheSameTrajectoryToTheLastBit) {
   EXPECT_GT(touching, 4); // spheres on the floor and on each other (measured 6)
 }
 
-TEST(EventRk4Friction, AStepWhoseContactFlipsModeAtOnceStopsWithAMessageInsteadOfHanging) {
+TEST(EventRk4Friction, AContactWhoseModeFlipsAtOnceDoesNotHangTheStep) {
   // DEM05's alumina sphere, Hertz + Mindlin, striking a floor at 50 degrees: its contact's
   // stick/slip mode changes again as soon as each substep decides it, so every event is found
   // at the start of its substep and the step advanced by ~1e-13 of itself per event (it ran for
-  // ten minutes on its first contact step, deaf to SIGTERM). The step now gives up after 64
-  // such events in a row with an InstabilityError (exit 3 in `vdem run`). What to do instead at
-  // such a contact is open (doc/physics.md section 3); what must not happen is a hang.
+  // ten minutes on its first contact step, deaf to SIGTERM). After 64 such events in a row the
+  // rest of the step is taken without locating the switch. The contact slides throughout, so
+  // rigid-body theory's v_t' = v_t - mu (1 + e) v_n is exact for it (doc/physics.md section 10):
+  // the rebound must still meet it, and the elastic normal rebound v_n' = v_n.
   const std::string text = R"(gravity: [0, 0, 0]
 materials: [{name: alumina, density: 4000, youngs_modulus: 3.8e11, poisson_ratio: 0.23}]
 contact: {law: hertz, e_n: 1.0, tangential: {law: mindlin, friction: 0.092}}
@@ -816,18 +817,20 @@ time_step: {value: 2.56e-7}
 end_time: 3.0e-5
 )";
   Simulation sim = compose(parse_scene(text, "mindlin50.yaml"));
-  try {
-    std::visit([](auto& e) { e.run(3.0e-5); }, sim);
-    FAIL() << "expected the step to be given up";
-  } catch (const InstabilityError& e) {
-    EXPECT_NE(std::string(e.what()).find("changed 64 times in a row"), std::string::npos)
-        << e.what();
-  }
-  // The same impact under velocity Verlet runs through.
-  Scene vv = parse_scene(text, "mindlin50.yaml");
-  vv.integrator = IntegratorKind::VelocityVerlet;
-  Simulation ok = compose(vv);
-  EXPECT_NO_THROW(std::visit([](auto& e) { e.run(3.0e-5); }, ok));
+  Vec3 v = Vec3::Zero();
+  std::visit(
+      [&](auto& e) {
+        e.run(3.0e-5);
+        v = e.particles().velocity[0];
+      },
+      sim);
+  const double vt_rigid = 2.98756 - 0.092 * 2.0 * 2.50687;
+  std::printf("event_rk4 at 50 degrees: v_t' = %.12g (rigid %.12g), v_n' = %.12g\n", v.x(),
+              vt_rigid, v.z());
+  // Measured: v_t' 1.4e-7 and v_n' 1.6e-6 m/s off (of 3.9 m/s), the unlocated switches' first
+  // order; a located run of this impact is exact to round-off in v_t' (DEM05's LSD points).
+  EXPECT_NEAR(v.x(), vt_rigid, 1e-6);
+  EXPECT_NEAR(v.z(), 2.50687, 5e-6);
 }
 
 TEST(Friction, HertzStepFromAFractionOfTheFastestImpactsCollisionTime) {

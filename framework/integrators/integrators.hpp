@@ -3,7 +3,6 @@
 // particle state and a callback that re-evaluates accelerations at the current state (Chrono's
 // state interface), never to walls or laws. On entry p.acceleration (and p.angular_acceleration
 // where the particles rotate) holds the rates at (x_n, v_n); on exit, those at the new state.
-#include "base/errors.hpp"
 #include "base/parallel.hpp"
 #include "base/particles.hpp"
 #include "integrators/state.hpp"
@@ -182,7 +181,8 @@ struct AdamsBashforthMfix : Staged<AdamsBashforthMfix> {
 // about 45 RK4 substeps per event.
 struct EventRk4 {
   static constexpr const char* name = "event_rk4";
-  // Events in a row with no progress after which a step is given up (step_with).
+  // Events in a row found at the start of their substep after which step_with takes the rest
+  // of the step without locating the switch.
   static constexpr int kMaxStalledEvents = 64;
   // Its stages are not kept: the trapezoid on the step's two ends (second order).
   static constexpr double kRateWeights[3] = {0.5, 0.5, 0.0};
@@ -309,14 +309,15 @@ struct EventRk4 {
       restart();
       rk4<N, H>(ode, hist, hi, sys); // just past the event, the old set continued across it
       // A set that changes again at once after every freeze (a contact whose mode flips
-      // between sticking and sliding as soon as it is decided) would take ~1e13 substeps: stop.
+      // between sticking and sliding as soon as it is decided) would take ~1e13 substeps. After
+      // kMaxStalledEvents such events in a row the rest of the step is taken with the set as
+      // frozen now, its switch not located: first order at that contact, once.
       if (hi <= 2e-13 * dt) {
-        if (++stalled >= kMaxStalledEvents)
-          throw InstabilityError(
-              "event_rk4: the contacts changed " + std::to_string(kMaxStalledEvents) +
-              " times in a row at the start of a substep within one step (a contact switching "
-              "between sticking and sliding as soon as its mode is decided), so the step cannot "
-              "advance; integrate this scene with velocity_verlet or symplectic_euler");
+        if (++stalled >= kMaxStalledEvents) {
+          restart();
+          rk4<N, H>(ode, hist, remaining, sys);
+          break;
+        }
       } else {
         stalled = 0;
       }

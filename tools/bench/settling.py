@@ -5,6 +5,7 @@
     tools/bench/settling.py --segment settled    # the settled bed (steps 50k-60k)
     tools/bench/settling.py --n 50000            # L = 45 d
     tools/bench/settling.py --mu 0.5             # with friction (below)
+    tools/bench/settling.py --mu 0.5 --rolling 0.1   # and rolling resistance
 
 Scene and LAMMPS inputs: bench/settling/ (copied from the project's shared bench-settling
 definition). Both codes start from the same generated lattice, settle untimed to the start of
@@ -18,6 +19,12 @@ tangential dashpot; LAMMPS' `tangential linear_history k_t 0 MU` (bench/settling
 common_friction.lmp). The two bound the tangential force differently while the normal force
 pulls (vdem: its spring part, LAMMPS: |F_n|) and take the lever at r - delta/2 (vdem) or r
 (LAMMPS' walls): the same cost per contact, not the same trajectories.
+
+--rolling MU_R (with --mu) adds rolling resistance with a spring, a Coulomb-like cap at
+mu_r R* |F_n| and no dashpot: vdem's `epsd` law (damping 0, k_r = 2.25 mu_r^2 R*^2 k_n) and
+LAMMPS' `rolling sds k_roll 0 MU_R`, whose spring acts on a rolling displacement (a length,
+R* times the rolled angle) with the torque R* F_roll, so k_roll = 2.25 mu_r^2 k_n is the same
+angular stiffness.
 """
 import argparse
 import json
@@ -47,7 +54,7 @@ def run(cmd, cwd, log):
     return open(log).read()
 
 
-def lammps(work, data, p, L, settle, steps, ranks, mu):
+def lammps(work, data, p, L, settle, steps, ranks, mu, mu_r):
     lmp = shutil.which("lmp")
     if not lmp:
         sys.exit("settling.py: LAMMPS (lmp) not found: tools/install-deps.sh --bench installs it")
@@ -55,7 +62,9 @@ def lammps(work, data, p, L, settle, steps, ranks, mu):
               "-var", "dt", p["DT"], "-var", "L", str(L), "-var", "thermo", "10000", "-log", "none"]
     if mu is not None:
         common += ["-var", "common", "common_friction.lmp", "-var", "kt",
-                   repr(2.0 / 7.0 * float(p["KN"])), "-var", "mu", repr(mu)]
+                   repr(2.0 / 7.0 * float(p["KN"])), "-var", "mu", repr(mu), "-var", "rolling",
+                   "" if mu_r is None else
+                   f"rolling sds {2.25 * mu_r * mu_r * float(p['KN'])!r} 0 {mu_r!r}"]
     mpi = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), "--bind-to",
            "core"] if ranks > 1 else []
     tag = f"lmp{ranks}"
@@ -82,9 +91,13 @@ def main():
     ap.add_argument("--searches", default="verlet_list,cell_list,all_pairs")
     ap.add_argument("--no-lammps", action="store_true")
     ap.add_argument("--mu", type=float, help="friction coefficient (default: frictionless)")
+    ap.add_argument("--rolling", type=float, metavar="MU_R",
+                    help="rolling friction coefficient (with --mu; default: none)")
     a = ap.parse_args()
     if a.mu is not None and not a.mu > 0:
         sys.exit(f"settling.py: --mu must be positive, got {a.mu}")
+    if a.rolling is not None and (a.mu is None or not a.rolling > 0):
+        sys.exit(f"settling.py: --rolling needs --mu and must be positive, got {a.rolling}")
     L_over_d = {10000: 20, 50000: 45}[a.n]
     L = L_over_d * 1e-3
     settle, steps = SEGMENTS[a.segment]
@@ -100,12 +113,15 @@ def main():
             sys.exit("settling.py: data/scenes/settling_10k.yaml has no 'end_of_contact: pull}' "
                      "to add friction after")
         scene = scene.replace(plain, "end_of_contact: pull,\n          tangential: {law: linear, "
-                              f"k_t_ratio: {2.0 / 7.0!r}, damping: 0.0, friction: {a.mu!r}}}}}")
+                              f"k_t_ratio: {2.0 / 7.0!r}, damping: 0.0, friction: {a.mu!r}}}" +
+                              ("}" if a.rolling is None else
+                               f",\n          rolling: {{law: epsd, friction: {a.rolling!r}, damping: 0.0}}}}"))
     with open(os.path.join(work, "scene.yaml"), "w") as f:
         f.write(scene)
     p = params()
     print(f"settling benchmark: N = {a.n}, L = {L_over_d} d, "
-          f"{'frictionless' if a.mu is None else f'mu = {a.mu}, k_t = 2/7 k_n'}, segment '{a.segment}' = steps "
+          f"{'frictionless' if a.mu is None else f'mu = {a.mu}, k_t = 2/7 k_n'}"
+          f"{'' if a.rolling is None else f', rolling mu_r = {a.rolling} (epsd / sds)'}, segment '{a.segment}' = steps "
           f"{settle}-{settle + steps}, dt = {float(p['DT']):.4g} s; work folder {work}")
     out = subprocess.run([a.vdem, "bench", os.path.join(work, "scene.yaml"), "--settle", str(settle),
                           "--steps", str(steps), "--search", a.searches, "--threads", "1,2",
@@ -117,7 +133,7 @@ def main():
     if not a.no_lammps:
         for ranks in (1, 2):
             rows.append(lammps(work, os.path.join(work, "scene.data"), p, L, settle, steps, ranks,
-                               a.mu))
+                               a.mu, a.rolling))
     print(f"\n{'code':<7} {'search':<12} {'threads':>7} {'steps':>6} {'s/step':>10} "
           f"{'particle-steps/s':>17}")
     for r in rows:

@@ -549,8 +549,8 @@ int main(int argc, char** argv) {
       const std::vector<StudySpec> studies = select_studies(*sc, study_variant);
       bool ok = true;
       for (const StudySpec& spec : studies) {
-        // The integrators the study expects an order of (a case may refuse one: DEM04's and
-        // DEM05's friction has history, which event_rk4 cannot carry yet), else every one.
+        // The integrators the study expects an order of (a case leaves out one it asserts no
+        // order for: DEM04's and DEM05's studies leave out event_rk4), else every one.
         std::vector<std::string> integs;
         for (const std::string& name : integrator_names())
           if (spec.expected_order.empty() || spec.expected_order.count(name))

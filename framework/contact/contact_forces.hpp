@@ -213,7 +213,7 @@ template <class Model> class ContactForces final : public ForceField {
 public:
   using model_type = Model;
   using State = typename Model::State;
-  // Whether event_rk4 can carry this model's history (a tangential law, no rolling one).
+  // Whether event_rk4 can carry this model's history (it has a tangential law).
   // The members only a model with a tangential history has are member templates constrained on
   // it: an explicit instantiation of the class (simulation.cpp) then leaves them out for the
   // others, which clang 14 does not do for a constrained non-template member.

@@ -2,6 +2,7 @@
 // each in registry order whatever the number of jobs, each on one thread, and a failed point or
 // sweep check failing the suite and being listed. The cases here are test-only, so the real
 // suite is never changed to make something fail.
+#include "harness/runner.hpp"
 #include "harness/suite.hpp"
 
 #include <gtest/gtest.h>
@@ -249,4 +250,37 @@ TEST(Suite, AFailedPointOrSweepCheckFailsTheSuiteAndIsListed) {
   ASSERT_EQ(point_rows.size(), 6u);
   EXPECT_EQ(point_rows[2].rfind("T,default,b,1,0,\"error, in %\",2,<=,1,2,FAIL,", 0), 0u)
       << point_rows[2];
+}
+
+// A case of explicit points that sweep different keys, with tables of different columns (as
+// ROLLING's): every row of its CSV has the header's fields, each value under its own name, and a
+// point leaves the keys and columns it lacks empty.
+TEST(Suite, ACaseCsvKeepsEveryValueUnderItsOwnColumnWhenPointsDiffer) {
+  const TestCase c("C", {"default"}, {}, [](const Point&, const std::string&) {
+    return PointResult{};
+  });
+  SweepResult result;
+  PointResult a;
+  a.point.label = "a";
+  a.point.values = {{"mu_r", 0.1}, {"theta", 30.0}};
+  a.table = {{"t", "omega"}, {{0.5, 2.0}, {1.0, 1.5}}};
+  a.checks.push_back(at_most("err", 0.0, 1.0));
+  PointResult b;
+  b.point.label = "b";
+  b.point.values = {{"omega0", 7.0}};
+  b.table = {{"t", "x"}, {{0.25, 3.0}}};
+  b.checks.push_back(at_most("err", 2.0, 1.0));
+  result.points = {a, b};
+  const auto dir = std::filesystem::temp_directory_path() / "vdem_test_suite";
+  const std::string path = (dir / "mixed_points.csv").string();
+  write_csv(path, c, "default", result);
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);)
+    lines.push_back(line);
+  ASSERT_EQ(lines.size(), 4u);
+  EXPECT_EQ(lines[0], "case,variant,point,mu_r,omega0,theta,t,omega,x,point_verdict");
+  EXPECT_EQ(lines[1], "C,default,a,0.1,,30,0.5,2,,PASS");
+  EXPECT_EQ(lines[2], "C,default,a,0.1,,30,1,1.5,,PASS");
+  EXPECT_EQ(lines[3], "C,default,b,,7,,0.25,,3,FAIL");
 }

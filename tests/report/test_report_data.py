@@ -10,6 +10,7 @@ digits as vdem prints its tables.
 import math
 import os
 import sys
+import tempfile
 import unittest
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -47,14 +48,14 @@ class Dem04(unittest.TestCase):
 
 
 class Comparison(unittest.TestCase):
-    def test_rows_longer_than_the_header_are_read_from_their_end(self):
-        # ROLLING's explicit points have different keys: the header holds the first point's two
-        # (end, mu_r), roll.epsd's rows three.
+    def test_points_with_different_keys_leave_the_others_empty(self):
+        # ROLLING's explicit points have different keys: the header holds them all (end, mu,
+        # mu_r), spin.constant_torque leaves mu empty.
         pts = rd.comparison(data("ROLLING-default.csv"))
         self.assertEqual(sorted(pts), ["roll.epsd", "spin.constant_torque"])
         spin, roll = pts["spin.constant_torque"], pts["roll.epsd"]
         self.assertEqual(spin["values"], {"end": 0.016, "mu_r": 0.05})
-        self.assertEqual(roll["values"], {})
+        self.assertEqual(roll["values"], {"end": 0.02, "mu": 0.5, "mu_r": 0.05})
         self.assertEqual(roll["q"][1], (8.78e-06, 1.42e-05))
         self.assertEqual(roll["q"][2], (-0.3503662, -0.35035762))
         self.assertEqual(roll["verdict"], "FAIL")
@@ -63,6 +64,15 @@ class Comparison(unittest.TestCase):
     def test_a_table_that_is_not_a_comparison_is_refused(self):
         with self.assertRaises(ValueError):
             rd.comparison(data("DEM04-v.csv"))
+
+    def test_a_row_of_another_length_than_the_header_is_refused(self):
+        # What vdem wrote before its CSV header held every point's keys.
+        path = os.path.join(tempfile.mkdtemp(), "short.csv")
+        with open(path, "w") as f:
+            f.write("case,variant,point,end,quantity,simulated,reference,difference,point_verdict\n"
+                    "R,default,a,0.1,0.2,1,2,3,-1,PASS\n")
+        with self.assertRaisesRegex(ValueError, "short.csv:2: 10 fields, the header has 9"):
+            rd.comparison(path)
 
 
 class Theory(unittest.TestCase):

@@ -24,9 +24,9 @@ def comparison(path):
 
     Returns {point label: {"variant", "verdict", "values", "q", "all"}}: "q" maps each quantity id
     to (simulated, reference) of its last row, "all" to the list of every row's pair (THORNTON's
-    loop samples repeat ids 20 and 21). The columns are taken from the end of each row, because
-    the swept values between the point's label and the table are the first point's keys: a case
-    of explicit points with different keys (ROLLING) writes rows of other lengths than its header.
+    loop samples repeat ids 20 and 21). The swept values between the point's label and the table
+    are the union of every point's keys; a point leaves the keys it lacks empty (ROLLING's explicit
+    points sweep different ones), and "values" holds only its own.
     """
     with open(path, newline="") as f:
         reader = csv.reader(f)
@@ -36,11 +36,10 @@ def comparison(path):
         keys = header[3:-5]
         points = {}
         for line_no, r in enumerate(reader, start=2):
-            if len(r) < 8:
-                raise ValueError(f"{path}:{line_no}: {len(r)} fields, fewer than 8")
+            if len(r) != len(header):
+                raise ValueError(f"{path}:{line_no}: {len(r)} fields, the header has {len(header)}")
             p = points.setdefault(r[2], {"variant": r[1], "verdict": r[-1], "q": {}, "all": defaultdict(list),
-                                         "values": dict(zip(keys, map(float, r[3:-5])))
-                                         if len(r) == len(header) else {}})
+                                         "values": {k: float(v) for k, v in zip(keys, r[3:-5]) if v != ""}})
             q = int(float(r[-5]))
             pair = (float(r[-4]), float(r[-3]))
             p["q"][q] = pair

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstring>
 #include <filesystem>
+#include <set>
 #include <stdexcept>
 
 namespace vdem::verification {
@@ -57,24 +58,44 @@ std::unique_ptr<AtomicFile> open_for_writing(const std::string& path) {
 
 void write_csv(const std::string& path, const Case& c, const std::string& variant,
                const SweepResult& result) {
-  const auto f = open_for_writing(path);
-  bool header = false;
+  // Points may sweep different keys (a case of explicit points) and tables may differ in their
+  // columns: the header is the union of both (keys sorted, columns in order of first appearance),
+  // and a point leaves the fields it lacks empty, so that every row has the header's length.
+  std::set<std::string> keys;
+  std::vector<std::string> columns;
   for (const PointResult& r : result.points) {
-    if (!header) {
-      f->print("case,variant,point");
-      for (const auto& [key, value] : r.point.values)
-        f->print(",{}", key);
-      for (const std::string& col : r.table.columns)
-        f->print(",{}", col);
-      f->print(",point_verdict\n");
-      header = true;
-    }
+    for (const auto& [key, value] : r.point.values)
+      keys.insert(key);
+    for (const std::string& col : r.table.columns)
+      if (std::find(columns.begin(), columns.end(), col) == columns.end())
+        columns.push_back(col);
+  }
+  const auto f = open_for_writing(path);
+  f->print("case,variant,point");
+  for (const std::string& key : keys)
+    f->print(",{}", key);
+  for (const std::string& col : columns)
+    f->print(",{}", col);
+  f->print(",point_verdict\n");
+  for (const PointResult& r : result.points) {
+    std::vector<std::size_t> at; // the header column of each of this table's columns
+    for (const std::string& col : r.table.columns)
+      at.push_back(static_cast<std::size_t>(
+          std::find(columns.begin(), columns.end(), col) - columns.begin()));
     for (const auto& row : r.table.rows) {
       f->print("{},{},{}", c.name(), variant, r.point.label);
-      for (const auto& [key, value] : r.point.values)
-        f->print(",{:.10g}", value);
-      for (double v : row)
-        f->print(",{:.12g}", v);
+      for (const std::string& key : keys) {
+        const auto v = r.point.values.find(key);
+        if (v == r.point.values.end())
+          f->print(",");
+        else
+          f->print(",{:.10g}", v->second);
+      }
+      std::vector<std::string> fields(columns.size());
+      for (std::size_t j = 0; j < row.size() && j < at.size(); ++j)
+        fields[at[j]] = fmt::format("{:.12g}", row[j]);
+      for (const std::string& field : fields)
+        f->print(",{}", field);
       f->print(",{}\n", verdict(r.passed()));
     }
   }

@@ -142,6 +142,12 @@ template <class Engine> void print_summary(const Engine& e, double seconds) {
     fmt::print("  particle {}: x = [{:.9g}, {:.9g}, {:.9g}] m, v = [{:.6g}, {:.6g}, {:.6g}] m/s\n",
                p.id[i], p.position[i].x(), p.position[i].y(), p.position[i].z(), p.velocity[i].x(),
                p.velocity[i].y(), p.velocity[i].z());
+  if constexpr (requires { e.integrator().unlocated_switches; })
+    if (const long n = e.integrator().unlocated_switches; n > 0)
+      fmt::print("warning: event_rk4 took the rest of {} step{} without locating a contact's "
+                 "stick/slip switch, which recurred at once after every substep (first order "
+                 "there)\n",
+                 n, n == 1 ? "" : "s");
   if (const std::optional<EnergyBalance> b = e.energy())
     print_energy(*e.energy_at_start(), *b);
   else if (e.forces().energy_accounting())

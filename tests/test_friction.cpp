@@ -798,14 +798,16 @@ TEST(EventRk4Friction, TheThreeSearchesGiveTheSameTrajectoryToTheLastBit) {
   EXPECT_GT(touching, 4); // spheres on the floor and on each other (measured 6)
 }
 
-TEST(EventRk4Friction, AContactWhoseModeFlipsAtOnceDoesNotHangTheStep) {
-  // DEM05's alumina sphere, Hertz + Mindlin, striking a floor at 50 degrees: its contact's
-  // stick/slip mode changes again as soon as each substep decides it, so every event is found
-  // at the start of its substep and the step advanced by ~1e-13 of itself per event (it ran for
-  // ten minutes on its first contact step, deaf to SIGTERM). After 64 such events in a row the
-  // rest of the step is taken without locating the switch. The contact slides throughout, so
-  // rigid-body theory's v_t' = v_t - mu (1 + e) v_n is exact for it (doc/physics.md section 10):
-  // the rebound must still meet it, and the elastic normal rebound v_n' = v_n.
+TEST(EventRk4Friction, AHertzMindlinContactThatMustSlideSlidesFromItsFirstInstant) {
+  // DEM05's alumina sphere, Hertz + Mindlin, striking a floor at 50 degrees. Where the contact
+  // begins, its Mindlin force k_t xi ~ 8 G* sqrt(R v_n t) v_t t and its limit mu F_n ~
+  // mu 4/3 E* sqrt(R) (v_n t)^1.5 both grow from zero as t^1.5, at a ratio set by the angle
+  // (above 1 at 50 degrees): a stick decided there (its force 0 < limit) ends at once, after
+  // every freeze. It used to, each event at the start of its substep, ~1e13 of them a step
+  // (ten minutes on the first contact step, deaf to SIGTERM), and again where the contact ends
+  // (doc/physics.md section 3, "Modes that flip at once"). Now every switch is located and the
+  // contact slides throughout, so its tangential impulse is mu times the normal one exactly:
+  // v_t' = v_t - mu (v_n + v_n'), rigid-body theory with the run's own normal rebound.
   const std::string text = R"(gravity: [0, 0, 0]
 materials: [{name: alumina, density: 4000, youngs_modulus: 3.8e11, poisson_ratio: 0.23}]
 contact: {law: hertz, e_n: 1.0, tangential: {law: mindlin, friction: 0.092}}
@@ -818,19 +820,58 @@ end_time: 3.0e-5
 )";
   Simulation sim = compose(parse_scene(text, "mindlin50.yaml"));
   Vec3 v = Vec3::Zero();
+  long unlocated = -1;
   std::visit(
       [&](auto& e) {
         e.run(3.0e-5);
         v = e.particles().velocity[0];
+        if constexpr (requires { e.integrator().unlocated_switches; })
+          unlocated = e.integrator().unlocated_switches;
       },
       sim);
   const double vt_rigid = 2.98756 - 0.092 * 2.0 * 2.50687;
   std::printf("event_rk4 at 50 degrees: v_t' = %.12g (rigid %.12g), v_n' = %.12g\n", v.x(),
               vt_rigid, v.z());
-  // Measured: v_t' 1.4e-7 and v_n' 1.6e-6 m/s off (of 3.9 m/s), the unlocated switches' first
-  // order; a located run of this impact is exact to round-off in v_t' (DEM05's LSD points).
-  EXPECT_NEAR(v.x(), vt_rigid, 1e-6);
+  EXPECT_EQ(unlocated, 0);
+  // Measured: v_t' on v_t - mu (v_n + v_n') to 1e-11 m/s; v_n' 1.6e-6 m/s above v_n (RK4's
+  // truncation at 117 steps a contact, where the Hertz force grows as t^1.5 from its located
+  // start), which the rigid formula with v_n' = v_n would carry as mu 1.6e-6 = 1.4e-7 m/s.
+  EXPECT_NEAR(v.x(), 2.98756 - 0.092 * (2.50687 + v.z()), 1e-10);
+  EXPECT_NEAR(v.x(), vt_rigid, 2e-7);
   EXPECT_NEAR(v.z(), 2.50687, 5e-6);
+}
+
+// ROLLING's spin in place without friction (mu = 0): the tangential contact has no limit, so
+// it slides at zero force from the start; deciding it stuck (its trial force 0, held at the
+// limit 0) broke the stick after every freeze, 64 stalled events and an unlocated rest in
+// every step (16 us a step instead of 0.5).
+TEST(EventRk4Friction, AContactWithoutFrictionSlidesAtZeroForceAndLocatesEverySwitch) {
+  const std::string text = R"(gravity: [0, 0, -9.81]
+materials: [{name: glass, density: 2500}]
+contact: {k_n: 1.0e5, e_n: 0.5, end_of_contact: pull,
+          tangential: {law: linear, k_t_ratio: 1.0, damping: 0.5, friction: 0.0},
+          rolling: {law: constant_torque, friction: 0.05}}
+walls: [{plane: {point: [0, 0, 0], normal: [0, 0, 1]}}]
+particles: [{position: [0, 0, 0.00499987], velocity: [0, 0, 0], angular_velocity: [0, 10, 0],
+             radius: 0.005, material: glass}]
+integrator: event_rk4
+time_step: {value: 1.0e-6}
+end_time: 2.0e-3
+allow_initial_overlap: true
+)";
+  Simulation sim = compose(parse_scene(text, "spin.yaml"));
+  long unlocated = -1;
+  Vec3 v = Vec3::Ones();
+  std::visit(
+      [&](auto& e) {
+        e.run(2.0e-3);
+        v = e.particles().velocity[0];
+        if constexpr (requires { e.integrator().unlocated_switches; })
+          unlocated = e.integrator().unlocated_switches;
+      },
+      sim);
+  EXPECT_EQ(unlocated, 0);
+  EXPECT_EQ(v.x(), 0.0); // no friction: the spin drives no tangential motion
 }
 
 TEST(Friction, HertzStepFromAFractionOfTheFastestImpactsCollisionTime) {

@@ -83,6 +83,49 @@ TEST(EventRk4, FourthOrderWithAndWithoutDamping) {
   EXPECT_NEAR(observed_order<EventRk4>(0.3), 4.0, 0.15);
 }
 
+// A system whose set changes again as soon as it is frozen (every event at the start of its
+// substep), under free fall: each step stalls kMaxStalledEvents times, then takes its rest
+// without locating the switch, still RK4 of the constant force (exact); counted per step. A
+// system with one real switch inside a step is located with no step so counted.
+TEST(EventRk4, ASetThatChangesAtOnceAfterEveryFreezeEndsTheStepAndIsCounted) {
+  Particles p = one_particle(10.0, 3.0);
+  int freezes = 0;
+  struct AlwaysChanged {
+    Particles& p;
+    int& freezes;
+    void operator()() const { p.acceleration[0] = Vec3(-9.81, 0, 0); }
+    void freeze() const { ++freezes; }
+    void unfreeze() const {}
+    bool changed() const { return true; }
+  } sys{p, freezes};
+  sys();
+  EventRk4 integ;
+  for (int i = 0; i < 50; ++i)
+    integ.step(p, 1e-2, 1, sys);
+  const double t = 0.5;
+  EXPECT_NEAR(p.position[0].x(), 10.0 + 3.0 * t - 0.5 * 9.81 * t * t, 1e-12);
+  EXPECT_NEAR(p.velocity[0].x(), 3.0 - 9.81 * t, 1e-12);
+  EXPECT_EQ(integ.unlocated_switches, 50);
+  EXPECT_EQ(freezes, 50 * EventRk4::kMaxStalledEvents);
+
+  // A switch at x = 9.99 (reached once, mid-step): located, none counted.
+  Particles q = one_particle(10.0, -1.0);
+  struct OneSwitch {
+    Particles& p;
+    double frozen_side = 0.0;
+    void operator()() const { p.acceleration[0] = Vec3(-9.81, 0, 0); }
+    void freeze() { frozen_side = p.position[0].x() > 9.99 ? 1.0 : -1.0; }
+    void unfreeze() const {}
+    bool changed() const { return (p.position[0].x() > 9.99 ? 1.0 : -1.0) != frozen_side; }
+  } one{q};
+  one();
+  EventRk4 located;
+  for (int i = 0; i < 5; ++i)
+    located.step(q, 1e-2, 1, one);
+  EXPECT_LT(q.position[0].x(), 9.99);
+  EXPECT_EQ(located.unlocated_switches, 0);
+}
+
 TEST(Integrators, FreeFallExactForVerletAndAdamsBashforth) {
   // Constant acceleration: x(t) = 10 + 3 t - g t^2 / 2, v = 3 - g t, at t = 0.5 s.
   const double t = 0.5, x = 10.0 + 3.0 * t - 0.5 * 9.81 * t * t, v = 3.0 - 9.81 * t;

@@ -256,9 +256,8 @@ TEST(Suite, AFailedPointOrSweepCheckFailsTheSuiteAndIsListed) {
 // ROLLING's): every row of its CSV has the header's fields, each value under its own name, and a
 // point leaves the keys and columns it lacks empty.
 TEST(Suite, ACaseCsvKeepsEveryValueUnderItsOwnColumnWhenPointsDiffer) {
-  const TestCase c("C", {"default"}, {}, [](const Point&, const std::string&) {
-    return PointResult{};
-  });
+  const TestCase c("C", {"default"}, {},
+                   [](const Point&, const std::string&) { return PointResult{}; });
   SweepResult result;
   PointResult a;
   a.point.label = "a";

@@ -541,6 +541,19 @@ private:
   // reset to the limit has |trial| = mu F_b only up to rounding. A sticking contact's switch to
   // sliding is located where |trial| = (1 + kCapBand) mu F_b, a relative 1e-10 late.
   static constexpr double kCapBand = 1e-10;
+  // A sticking contact inside its limit whose trial force would reach it within kInstant of the
+  // step is taken as sliding: a contact that begins (its force and its limit mu F_b both grow
+  // from zero, Hertz + Mindlin at a ratio fixed by the impact angle) or one whose limit is
+  // still ~0 would otherwise leave the stick as soon as it is decided, after every freeze, an
+  // event at the start of each substep. The margin |trial| - mu F_b is extrapolated from now
+  // and kAhead of the step on (a one-sided difference: before now the contact may not exist).
+  // It costs a first-order error over at most kInstant of the step, once per such start; the
+  // test costs one trial per sticking contact and freeze.
+  static constexpr double kAhead = 1e-6, kInstant = 1e-9;
+  // m0 < 0 the margin now, m1 kAhead on: whether the stick would end within kInstant.
+  static bool leaves_at_once(double m0, double m1) {
+    return m0 < 0.0 && m1 > 0.0 && -m0 * kAhead < kInstant * (m1 - m0);
+  }
 
   // The frozen contact's force: continued normal law, and the tangential force of its mode.
   template <bool kOn = kCarries>
@@ -623,11 +636,43 @@ private:
     return g;
   }
 
+  // The rate of a margin m(s) along the motion, s the time moved from now, by a central
+  // difference over +-tau, or one-sided where the contact is not touching on one side (it
+  // begins or ends within tau: a law that stops at zero overlap has a kink there). tau is 1e-6
+  // of the step (its rounding error is about 1e-10 of the force over the contact time), or
+  // 1e-3 of `scale` if that is shorter: the time in which the overlap changes whole, below 1e-6
+  // of the step at a contact's start and end; across a Hertz contact's end, where the held
+  // history (~ F_n) shrinks faster than the motion moves it, the wider stencil straddled that
+  // history's zero and gave a sliding contact's rate the wrong sign. Never below 1e-12 of the
+  // step.
+  // margin(s, touching) sets touching to whether the contact touches at s.
+  template <class Margin> double margin_rate(Margin&& margin, double scale) const {
+    const double tau = std::max(std::min(1e-6 * step_, 1e-3 * scale), 1e-12 * step_);
+    bool ahead = false, behind = false, now = false;
+    const double mp = margin(tau, ahead), mm = margin(-tau, behind);
+    if (ahead && behind)
+      return (mp - mm) / (2.0 * tau);
+    const double m0 = margin(0.0, now);
+    if (behind)
+      return (m0 - mm) / tau;
+    if (ahead)
+      return (mp - m0) / tau;
+    return 0.0;
+  }
+  // The time over which a value of size `size` changes whole at `rate` (infinite if it does not).
+  static double time_to_change(double size, double rate) {
+    return rate != 0.0 ? std::abs(size / rate) : std::numeric_limits<double>::infinity();
+  }
+  // Whether a frozen contact whose geometry is g touches: a law continued below zero overlap
+  // always does.
+  static bool touches(const ContactGeometry& g) {
+    return Model::continues_below_zero || g.overlap > 0.0;
+  }
+
   // For a contact sliding along u: the rate of |trial| - mu F_b along the motion, the history
-  // held at the limit and moving as in sticking (xi' = v_t), by a central difference over
-  // +-1e-6 of the step (its rounding error is about 1e-10 of the force over the contact time).
-  // Positive: the trial force leaves the limit's circle, the slide goes on; negative: it falls
-  // inside, the contact sticks (the continuous form of the law's per-step test).
+  // held at the limit and moving as in sticking (xi' = v_t) (margin_rate). Positive: the trial
+  // force leaves the limit's circle, the slide goes on; negative: it falls inside, the contact
+  // sticks (the continuous form of the law's per-step test).
   template <bool kOn = kCarries>
   requires kOn double slide_margin_rate(const Particles& p, const Model& model, bool wall,
                                         std::size_t i, std::size_t jw, const Vec3& u) const {
@@ -636,12 +681,15 @@ private:
     if (!(t0.cap > 0.0)) // no friction (mu = 0): the contact slides at zero force for good
       return 0.0;
     const Vec3 held = history_holding(t0.springs, t0.cap * into_tangent_plane(u, g0.normal), t0.vt);
-    const double tau = 1e-6 * step_;
-    const auto margin = [&](double s) {
-      const auto t = model.trial(moved_geometry(p, wall, i, jw, s), held + s * t0.vt);
-      return t.force.norm() - t.cap;
-    };
-    return (margin(tau) - margin(-tau)) / (2.0 * tau);
+    const double scale = time_to_change(g0.overlap, g0.normal_rate());
+    return margin_rate(
+        [&](double s, bool& touching) {
+          const ContactGeometry g = moved_geometry(p, wall, i, jw, s);
+          touching = touches(g);
+          const auto t = model.trial(g, held + s * t0.vt);
+          return t.force.norm() - t.cap;
+        },
+        scale);
   }
   // The same for a rolling spring (EPSD) at its cap along u: the rate of |m_k| - mu_r R* F_b,
   // m_k held at the cap and moving as in sticking (m_k' = -k_r w_r).
@@ -653,12 +701,15 @@ private:
     if (!(t0.cap > 0.0))
       return 0.0;
     const Vec3 held = t0.cap * into_tangent_plane(u, g0.normal);
-    const double tau = 1e-6 * step_;
-    const auto margin = [&](double s) {
-      const auto t = model.rolling_trial(moved_geometry(p, wall, i, jw, s), held + s * t0.rate);
-      return t.m_k.norm() - t.cap;
-    };
-    return (margin(tau) - margin(-tau)) / (2.0 * tau);
+    const double scale = time_to_change(g0.overlap, g0.normal_rate());
+    return margin_rate(
+        [&](double s, bool& touching) {
+          const ContactGeometry g = moved_geometry(p, wall, i, jw, s);
+          touching = touches(g);
+          const auto t = model.rolling_trial(g, held + s * t0.rate);
+          return t.m_k.norm() - t.cap;
+        },
+        scale);
   }
   // Whether a model's rolling law has a spring whose mode event_rk4 follows (EPSD); the
   // constant torque has no state.
@@ -700,10 +751,22 @@ private:
               const auto t = model.rolling_trial(moved_geometry(p, wall, i, jw, 0.0), mk);
               mk = t.m_k;
               const double m = mk.norm();
-              const Vec3 u = m > 0.0 ? Vec3(mk / m) : Vec3::Zero();
-              bool slides = m > t.cap * (1.0 + kCapBand);
-              if (!slides && m > 0.0 && m >= t.cap * (1.0 - kCapBand))
+              Vec3 u = m > 0.0 ? Vec3(mk / m) : Vec3::Zero();
+              bool slides = m > t.cap * (1.0 + kCapBand) || !(t.cap > 0.0); // as below
+              const auto ahead = [&] {
+                return model.rolling_trial(moved_geometry(p, wall, i, jw, kAhead * step_),
+                                           mk + kAhead * step_ * t.rate);
+              };
+              if (!slides && m > 0.0 && m >= t.cap * (1.0 - kCapBand)) {
                 slides = roll_margin_rate(p, model, wall, i, jw, u) > 0.0;
+              } else if (!slides) {
+                const auto a = ahead();
+                slides = leaves_at_once(m - t.cap, a.m_k.norm() - a.cap);
+              }
+              if (slides && !(m > 0.0)) {
+                const Vec3 d = ahead().m_k;
+                u = d.norm() > 0.0 ? Vec3(d.normalized()) : Vec3::Zero();
+              }
               if (slides) {
                 mk = t.cap * u;
                 frozen_u_[r] = u;
@@ -718,10 +781,25 @@ private:
             const auto t = model.trial(moved_geometry(p, wall, i, jw, 0.0), xi);
             xi = t.xi;
             const double f = t.force.norm();
-            const Vec3 u = f > 0.0 ? Vec3(t.force / f) : Vec3::Zero();
-            bool slides = f > t.cap * (1.0 + kCapBand);
-            if (!slides && f > 0.0 && f >= t.cap * (1.0 - kCapBand))
+            Vec3 u = f > 0.0 ? Vec3(t.force / f) : Vec3::Zero();
+            // No limit (mu F_b = 0: no friction, or no normal force) is a slide at zero force:
+            // a zero trial force there (a history held at that limit) must not stick, since any
+            // motion at all would break the stick at once (and again after every freeze).
+            bool slides = f > t.cap * (1.0 + kCapBand) || !(t.cap > 0.0);
+            const auto ahead = [&] {
+              return model.trial(moved_geometry(p, wall, i, jw, kAhead * step_),
+                                 xi + kAhead * step_ * t.vt);
+            };
+            if (!slides && f > 0.0 && f >= t.cap * (1.0 - kCapBand)) {
               slides = slide_margin_rate(p, model, wall, i, jw, u) > 0.0;
+            } else if (!slides) {
+              const auto a = ahead();
+              slides = leaves_at_once(f - t.cap, a.force.norm() - a.cap);
+            }
+            if (slides && !(f > 0.0)) { // the direction the force takes as it leaves zero
+              const Vec3 d = ahead().force;
+              u = d.norm() > 0.0 ? Vec3(d.normalized()) : Vec3::Zero();
+            }
             if (slides) {
               xi = history_holding(t.springs, t.cap * u, t.vt);
               frozen_u_[slot] = u;
@@ -743,10 +821,16 @@ private:
       if (any || (wall ? wall_active_[entry] : pair_active_[entry]) != kActs)
         return;
       const Model& model = wall ? wall_model_ : pair_model_;
+      const ContactGeometry g0 = moved_geometry(p, wall, i, jw, 0.0);
+      // A contact that ends within kInstant of the step has no switch worth locating: its
+      // overlap is then near the rounding of its positions, and its mode's tests with it (a
+      // Hertz contact's slide flipped to stick and back there, after every freeze).
+      if (g0.normal_rate() < 0.0 && time_to_change(g0.overlap, g0.normal_rate()) < kInstant * step_)
+        return;
       if (frozen_slides_[slot]) {
         any = slide_margin_rate(p, model, wall, i, jw, frozen_u_[slot]) < 0.0;
       } else {
-        const auto t = model.trial(moved_geometry(p, wall, i, jw, 0.0), frozen_xi_[slot]);
+        const auto t = model.trial(g0, frozen_xi_[slot]);
         any = t.force.norm() > t.cap * (1.0 + kCapBand);
       }
       if constexpr (kRolls) {
@@ -756,7 +840,7 @@ private:
         if (frozen_slides_[r]) {
           any = roll_margin_rate(p, model, wall, i, jw, frozen_u_[r]) < 0.0;
         } else {
-          const auto t = model.rolling_trial(moved_geometry(p, wall, i, jw, 0.0), frozen_xi_[r]);
+          const auto t = model.rolling_trial(g0, frozen_xi_[r]);
           any = t.m_k.norm() > t.cap * (1.0 + kCapBand);
         }
       }

@@ -184,6 +184,9 @@ struct EventRk4 {
   // Events in a row found at the start of their substep after which step_with takes the rest
   // of the step without locating the switch.
   static constexpr int kMaxStalledEvents = 64;
+  // Steps whose rest was so taken (a diagnostic: `vdem run` reports it, tests expect 0 where
+  // every switch must be located; not part of a checkpoint).
+  long unlocated_switches = 0;
   // Its stages are not kept: the trapezoid on the step's two ends (second order).
   static constexpr double kRateWeights[3] = {0.5, 0.5, 0.0};
   static constexpr bool staged = false;
@@ -314,6 +317,7 @@ struct EventRk4 {
       // frozen now, its switch not located: first order at that contact, once.
       if (hi <= 2e-13 * dt) {
         if (++stalled >= kMaxStalledEvents) {
+          ++unlocated_switches;
           restart();
           rk4<N, H>(ode, hist, remaining, sys);
           break;

@@ -123,6 +123,7 @@ public:
   const UniformGas* gas() const { return gas_ ? &*gas_ : nullptr; }
   int threads() const { return threads_; }
   static const char* integrator_name() { return Integrator::name; }
+  const Integrator& integrator() const { return integrator_; }
 
   EngineState state() const {
     return {steps_, evaluations_, p_, integrator_.history(), forces_->save_history()};

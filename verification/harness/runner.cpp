@@ -80,8 +80,8 @@ void write_csv(const std::string& path, const Case& c, const std::string& varian
   for (const PointResult& r : result.points) {
     std::vector<std::size_t> at; // the header column of each of this table's columns
     for (const std::string& col : r.table.columns)
-      at.push_back(static_cast<std::size_t>(
-          std::find(columns.begin(), columns.end(), col) - columns.begin()));
+      at.push_back(static_cast<std::size_t>(std::find(columns.begin(), columns.end(), col) -
+                                            columns.begin()));
     for (const auto& row : r.table.rows) {
       f->print("{},{},{}", c.name(), variant, r.point.label);
       for (const std::string& key : keys) {

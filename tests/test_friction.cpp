@@ -798,6 +798,31 @@ TEST(EventRk4Friction, TheThreeSearchesGiveTheSameTrajectoryToTheLastBit) {
   EXPECT_GT(touching, 4); // spheres on the floor and on each other (measured 6)
 }
 
+namespace {
+
+// A one-sphere scene run to its end_time: the sphere's velocity, and the steps whose rest
+// event_rk4 took without locating a switch (-1 under another integrator).
+struct OneSphereRun {
+  Vec3 velocity;
+  long unlocated;
+};
+OneSphereRun run_one_sphere(const std::string& text, const std::string& name) {
+  const Scene scene = parse_scene(text, name);
+  Simulation sim = compose(scene);
+  OneSphereRun out{Vec3::Zero(), -1};
+  std::visit(
+      [&](auto& e) {
+        e.run(scene.end_time);
+        out.velocity = e.particles().velocity[0];
+        if constexpr (requires { e.integrator().unlocated_switches; })
+          out.unlocated = e.integrator().unlocated_switches;
+      },
+      sim);
+  return out;
+}
+
+} // namespace
+
 TEST(EventRk4Friction, AHertzMindlinContactThatMustSlideSlidesFromItsFirstInstant) {
   // DEM05's alumina sphere, Hertz + Mindlin, striking a floor at 50 degrees. Where the contact
   // begins, its Mindlin force k_t xi ~ 8 G* sqrt(R v_n t) v_t t and its limit mu F_n ~
@@ -818,17 +843,7 @@ integrator: event_rk4
 time_step: {value: 2.56e-7}
 end_time: 3.0e-5
 )";
-  Simulation sim = compose(parse_scene(text, "mindlin50.yaml"));
-  Vec3 v = Vec3::Zero();
-  long unlocated = -1;
-  std::visit(
-      [&](auto& e) {
-        e.run(3.0e-5);
-        v = e.particles().velocity[0];
-        if constexpr (requires { e.integrator().unlocated_switches; })
-          unlocated = e.integrator().unlocated_switches;
-      },
-      sim);
+  const auto [v, unlocated] = run_one_sphere(text, "mindlin50.yaml");
   const double vt_rigid = 2.98756 - 0.092 * 2.0 * 2.50687;
   std::printf("event_rk4 at 50 degrees: v_t' = %.12g (rigid %.12g), v_n' = %.12g\n", v.x(),
               vt_rigid, v.z());
@@ -859,17 +874,7 @@ time_step: {value: 1.0e-6}
 end_time: 2.0e-3
 allow_initial_overlap: true
 )";
-  Simulation sim = compose(parse_scene(text, "spin.yaml"));
-  long unlocated = -1;
-  Vec3 v = Vec3::Ones();
-  std::visit(
-      [&](auto& e) {
-        e.run(2.0e-3);
-        v = e.particles().velocity[0];
-        if constexpr (requires { e.integrator().unlocated_switches; })
-          unlocated = e.integrator().unlocated_switches;
-      },
-      sim);
+  const auto [v, unlocated] = run_one_sphere(text, "spin.yaml");
   EXPECT_EQ(unlocated, 0);
   EXPECT_EQ(v.x(), 0.0); // no friction: the spin drives no tangential motion
 }

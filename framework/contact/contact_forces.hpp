@@ -541,14 +541,15 @@ private:
   // reset to the limit has |trial| = mu F_b only up to rounding. A sticking contact's switch to
   // sliding is located where |trial| = (1 + kCapBand) mu F_b, a relative 1e-10 late.
   static constexpr double kCapBand = 1e-10;
-  // A sticking contact inside its limit whose trial force would reach it within kInstant of the
-  // step is taken as sliding: a contact that begins (its force and its limit mu F_b both grow
-  // from zero, Hertz + Mindlin at a ratio fixed by the impact angle) or one whose limit is
-  // still ~0 would otherwise leave the stick as soon as it is decided, after every freeze, an
-  // event at the start of each substep. The margin |trial| - mu F_b is extrapolated from now
-  // and kAhead of the step on (a one-sided difference: before now the contact may not exist).
-  // It costs a first-order error over at most kInstant of the step, once per such start; the
-  // test costs one trial per sticking contact and freeze.
+  // A contact that begins (no history yet) inside its limit, whose trial force would reach it
+  // within kInstant of the step, is taken as sliding: its force and its limit mu F_b may both
+  // grow from zero (Hertz + Mindlin, at a ratio fixed by the impact angle), and a stick decided
+  // there would end as soon as it is decided, after every freeze, an event at the start of
+  // each substep. The margin |trial| - mu F_b is extrapolated from now and kAhead of the step
+  // on (a one-sided difference: before now the contact may not exist). It costs a first-order
+  // error over at most kInstant of the step, once per such start, and one trial per contact
+  // start. A contact with a history is left to the band and the located event: its stick, if it
+  // ends, ends later than the event's 1e-13 of a step (its margin is then above 1e-10 mu F_b).
   static constexpr double kAhead = 1e-6, kInstant = 1e-9;
   // m0 < 0 the margin now, m1 kAhead on: whether the stick would end within kInstant.
   static bool leaves_at_once(double m0, double m1) {
@@ -759,7 +760,7 @@ private:
               };
               if (!slides && m > 0.0 && m >= t.cap * (1.0 - kCapBand)) {
                 slides = roll_margin_rate(p, model, wall, i, jw, u) > 0.0;
-              } else if (!slides) {
+              } else if (!slides && !(m > 0.0)) { // a spring that begins (kInstant)
                 const auto a = ahead();
                 slides = leaves_at_once(m - t.cap, a.m_k.norm() - a.cap);
               }
@@ -792,7 +793,7 @@ private:
             };
             if (!slides && f > 0.0 && f >= t.cap * (1.0 - kCapBand)) {
               slides = slide_margin_rate(p, model, wall, i, jw, u) > 0.0;
-            } else if (!slides) {
+            } else if (!slides && xi.squaredNorm() == 0.0) { // a contact that begins (kInstant)
               const auto a = ahead();
               slides = leaves_at_once(f - t.cap, a.force.norm() - a.cap);
             }

@@ -130,6 +130,13 @@ void print_energy(const EnergyBalance& start, const EnergyBalance& end) {
   fmt::print("  dissipated normal {:.9g} + tangential {:.9g} + sliding {:.9g} + rolling {:.9g} + "
              "stiffness {:.9g} = {:.9g}\n",
              end.normal, end.tangential, end.sliding, end.rolling, end.stiffness, end.dissipated());
+  if (end.boundary_work != 0.0) {
+    fmt::print("  fed in by moving wall surfaces {:.9g}\n", end.boundary_work);
+    fmt::print("  balance   end + dissipated - start - fed in = {:.3g} J ({:.3g} of the initial "
+               "energy)\n",
+               end.error(), end.error() / std::abs(end.initial));
+    return;
+  }
   fmt::print("  balance   end + dissipated - start = {:.3g} J ({:.3g} of the initial energy)\n",
              end.error(), end.error() / std::abs(end.initial));
 }

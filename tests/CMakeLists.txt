@@ -11,6 +11,7 @@ add_executable(vdem_unit_tests
   test_contact_network.cpp
   test_contact_laws.cpp
   test_material_pairs.cpp
+  test_moving_walls.cpp
   test_friction.cpp
   test_damping.cpp
   test_energy.cpp
@@ -84,7 +85,8 @@ set(bad_scenes
   checkpoint_empty_file "checkpoint\\.file: must not be empty"
   checkpoint_unknown_key "checkpoint\\.every: unknown key"
   checkpoint_is_csv "checkpoint\\.file: 'out/bad/run\\.csv' is the trajectory CSV"
-  energy_not_a_flag ":15: energy: must be true or false")
+  energy_not_a_flag ":15: energy: must be true or false"
+  belt_along_normal ":7: walls\\[0\\]\\.plane\\.surface_velocity: must lie in the plane \\(its component along the normal is 0\\.1 m/s\\)")
 while(bad_scenes)
   list(POP_FRONT bad_scenes name regex)
   add_test(NAME cli.bad_scene.${name}
@@ -291,6 +293,13 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME layers.includes_go_down_only
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/layers/check_layers.py)
 set_tests_properties(layers.includes_go_down_only PROPERTIES LABELS unit)
+
+# The example scene of a moving wall surface, run as a user runs it (doc/physics.md section 16).
+add_test(NAME scenes.conveyor
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/conveyor_scene.py
+          $<TARGET_FILE:vdem> ${PROJECT_SOURCE_DIR}/data/scenes/conveyor.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/conveyor)
+set_tests_properties(scenes.conveyor PROPERTIES LABELS unit TIMEOUT 300)
 
 # The fuzzers' dictionary lists the scene keys io/scene_yaml.cpp allows, regenerated from it
 # (tools/fuzz/make_dict.py): a key added to the loader and not to fuzz/scene.dict fails here.

@@ -2,6 +2,7 @@
 // message names the file, the key and the problem.
 #include "io/scene_yaml.hpp"
 #include "scene/material_pairs.hpp"
+#include "scene/properties.hpp"
 #include "simulation/simulation.hpp"
 
 #include <gtest/gtest.h>
@@ -343,6 +344,38 @@ TEST(SceneYaml, PlaneNormalsOfAnyMagnitudeNormalise) {
                                   "  - plane: {point: [0, 0, 0], normal: [0, 0, 0]}"),
                           "zero.yaml");
             }).find("walls[0].plane.normal: must not be the zero vector"),
+            std::string::npos);
+}
+
+TEST(SceneYaml, APlaneSurfaceMovesInItsPlaneOnly) {
+  const auto with = [&](const std::string& plane) {
+    return parse_scene(
+        replace(kGood, "  - box: {min: [0, 0, 0], max: [1, 1, 1]}", "  - plane: " + plane),
+        "belt.yaml");
+  };
+  // A tilted belt: the velocity written with three decimals keeps a normal part of its
+  // rounding only, and the plane gets the velocity projected on it.
+  const Scene s =
+      with("{point: [0, 0, 0], normal: [1, 0, 1], surface_velocity: [-0.5, 0.25, 0.5]}");
+  ASSERT_EQ(s.walls.size(), 1u);
+  EXPECT_EQ(s.walls[0].surface_velocity.dot(s.walls[0].normal), 0.0);
+  EXPECT_LT((s.walls[0].surface_velocity - Vec3(-0.5, 0.25, 0.5)).norm(), 1e-15);
+  EXPECT_TRUE(scene_has_moving_surfaces(s));
+  EXPECT_FALSE(scene_has_moving_surfaces(with("{point: [0, 0, 0], normal: [0, 0, 1]}")));
+  EXPECT_EQ(with("{point: [0, 0, 0], normal: [0, 0, 1]}").walls[0].surface_velocity, Vec3::Zero());
+  // Along the normal (a piston), even by a little, or of a size that overflows |u|: refused.
+  for (const char* u : {"[0, 0, 1]", "[1, 0, 1.0e-6]", "[1.0e308, 1.0e308, 1.0e308]"}) {
+    const std::string msg = error_of([&] {
+      with(std::string("{point: [0, 0, 0], normal: [0, 0, 1], "
+                       "surface_velocity: ") +
+           u + "}");
+    });
+    EXPECT_NE(msg.find("walls[0].plane.surface_velocity: must lie in the plane"), std::string::npos)
+        << u << ": " << msg;
+  }
+  EXPECT_NE(error_of([&] {
+              with("{point: [0, 0, 0], normal: [0, 0, 1], surface_velocity: [1, 0]}");
+            }).find("walls[0].plane.surface_velocity: must be a list of three numbers"),
             std::string::npos);
 }
 

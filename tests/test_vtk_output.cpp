@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
@@ -149,6 +150,27 @@ TEST(VtkWalls, BoxFacesArePolygonsOnTheirPlanes) {
       for (int c = 0; c < 3; ++c)
         EXPECT_NEAR(x[c], std::round(x[c]), 1e-8);
     }
+  }
+}
+
+TEST(VtkWalls, EachWallCarriesItsSurfaceVelocity) {
+  const fs::path dir = fresh_dir("vtk_wall_belt");
+  VtkSeriesWriter w(dir.string(), VtkEncoding::Binary);
+  const auto box = make_box(Vec3(0, 0, 0), Vec3(1, 2, 3));
+  std::vector<PlaneWall> walls(box.begin(), box.end());
+  walls[4].surface_velocity = Vec3(0.25, -1.5, 0.0); // the floor z = 0 runs as a belt
+  w.write_walls(walls, sample_particles());
+  const auto data = test::read_vtp(dir / "walls.vtp");
+  vtkDataArray* u = data->GetCellData()->GetArray("surface_velocity");
+  vtkDataArray* index = data->GetCellData()->GetArray("wall_index");
+  ASSERT_NE(u, nullptr);
+  ASSERT_NE(index, nullptr);
+  ASSERT_EQ(u->GetNumberOfComponents(), 3);
+  ASSERT_EQ(u->GetNumberOfTuples(), 6);
+  for (vtkIdType c = 0; c < 6; ++c) {
+    const auto k = static_cast<std::size_t>(index->GetTuple1(c));
+    for (int d = 0; d < 3; ++d)
+      EXPECT_EQ(u->GetComponent(c, d), walls[k].surface_velocity[d]) << "cell " << c;
   }
 }
 

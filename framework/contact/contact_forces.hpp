@@ -42,6 +42,7 @@ struct ContactEnergy {
       0.0;              // W, the work of stiffnesses that follow the overlap (Mindlin, Hertz's k_r)
   double sliding = 0.0; // W, fed to the tangential springs (ContactDissipation::sliding)
   double rolling_slip = 0.0;      // W, fed to the rolling springs
+  double boundary = 0.0;          // W, the power of moving wall surfaces on the particles
   double stored_tangential = 0.0; // J, the tangential springs' part of `stored`
   double stored_rolling = 0.0;    // J, the rolling springs' part
   void add(const ContactResult& c) {
@@ -63,10 +64,18 @@ public:
              int threads)
       : walls_(std::move(walls)), gravity_(gravity), search_(std::move(search)),
         threads_(threads < 1 ? 1 : threads) {
+    bool belts = false;
     for (const PlaneWall& w : walls_) {
       planes_.push_back({w.normal, w.normal.dot(w.point)});
       max_abs_offset_ = std::max(max_abs_offset_, std::abs(planes_.back().offset));
+      belts = belts || w.surface_velocity != Vec3::Zero();
     }
+    // Only where a wall's surface moves: the contact loops test the size, not each velocity.
+    // The velocity in the plane only (its normal part would move the plane itself).
+    if (belts)
+      for (const PlaneWall& w : walls_)
+        surface_velocity_.push_back(w.surface_velocity -
+                                    w.surface_velocity.dot(w.normal) * w.normal);
   }
   virtual ~ForceField() = default;
   ForceField(const ForceField&) = delete;
@@ -195,6 +204,8 @@ protected:
 
   std::vector<PlaneWall> walls_;
   std::vector<Plane> planes_; // walls_, compact
+  // Each wall's surface velocity, in its plane; empty when every wall is at rest.
+  std::vector<Vec3> surface_velocity_;
   double max_abs_offset_ = 0.0;
   Vec3 gravity_;
   std::unique_ptr<NeighborSearch> search_; // null: no pair contacts
@@ -346,7 +357,7 @@ public:
       const double delta = overlap(planes_[w], p.position[i], p.radius[i]);
       if (!(delta > 0.0))
         return;
-      out.walls.push_back(report(wall_model_, wall_geometry(p, i, planes_[w], delta),
+      out.walls.push_back(report(wall_model_, wall_geometry(p, i, w, delta),
                                  stored_state(wall_history_, k), p.position[i], i, w));
     };
     if (search_) {
@@ -443,7 +454,7 @@ private:
     r.normal = g.normal;
     r.normal_force = c.normal_force;
     // Exactly zero without a tangential law (a difference could keep fn n's rounding).
-    if constexpr (!std::is_same_v<decltype(Model::tangential), NoTangential>)
+    if constexpr (kTangential)
       r.tangential_force = c.force - c.normal_force * g.normal;
     r.overlap = g.overlap;
     r.sliding = c.sliding;
@@ -455,17 +466,26 @@ private:
     return Model::continues_below_zero ? delta : std::max(delta, 0.0);
   }
 
+  // Whether the model has a tangential law. A wall's moving surface enters the relative
+  // velocity only then: frictionless, a surface moving in its plane changes nothing, and the run
+  // is the one on a wall at rest to the bit.
+  static constexpr bool kTangential = !std::is_same_v<decltype(Model::tangential), NoTangential>;
+
   // The geometry of particle i against wall w at overlap delta. The contact point is taken in
-  // the middle of the overlap, r - delta/2 from the centre.
-  static ContactGeometry wall_geometry(const Particles& p, std::size_t i, const Plane& pl,
-                                       double delta) {
+  // the middle of the overlap, r - delta/2 from the centre; the relative velocity is taken
+  // against the wall's surface (the plane itself stays).
+  ContactGeometry wall_geometry(const Particles& p, std::size_t i, std::size_t w,
+                                double delta) const {
     ContactGeometry g;
-    g.normal = pl.normal;
+    g.normal = planes_[w].normal;
     g.overlap = delta;
     g.lever_i = p.radius[i] - 0.5 * delta;
     g.relative_velocity = p.velocity[i];
     if (rotating(p))
       g.relative_velocity += p.angular_velocity[i].cross(-g.lever_i * g.normal);
+    if constexpr (kTangential)
+      if (!surface_velocity_.empty()) [[unlikely]]
+        g.relative_velocity -= surface_velocity_[w];
     g.pair = wall_pair(p, i);
     if constexpr (Model::has_rolling) {
       g.rolling_velocity = rotating(p) ? p.angular_velocity[i] : Vec3::Zero();
@@ -612,6 +632,9 @@ private:
       g.overlap = acting_overlap(overlap(pl, xi, p.radius[i]));
       g.lever_i = p.radius[i] - 0.5 * g.overlap;
       g.relative_velocity = vi + wi.cross(-g.lever_i * g.normal);
+      if constexpr (kTangential)
+        if (!surface_velocity_.empty()) [[unlikely]]
+          g.relative_velocity -= surface_velocity_[jw];
       g.pair = wall_pair(p, i);
       if constexpr (Model::has_rolling) {
         g.rolling_velocity = wi;
@@ -901,7 +924,7 @@ private:
   template <bool kE>
   ContactResult wall_result(const Particles& p, std::size_t i, std::size_t w, double delta,
                             std::size_t entry) {
-    const ContactGeometry g = wall_geometry(p, i, planes_[w], delta);
+    const ContactGeometry g = wall_geometry(p, i, w, delta);
     if constexpr (kCarries)
       if (frozen_ && integrator_carries_history_)
         return frozen_result(wall_model_, g, wall_active_[entry], entry);
@@ -913,8 +936,12 @@ private:
   void apply_wall(Particles& p, std::size_t i, std::size_t w, double delta, std::size_t entry,
                   ContactEnergy* tally) {
     const ContactResult c = wall_result<kE>(p, i, w, delta, entry);
-    if constexpr (kE)
+    if constexpr (kE) {
       tally->add(c);
+      if constexpr (kTangential)
+        if (!surface_velocity_.empty())
+          tally->boundary += c.force.dot(surface_velocity_[w]);
+    }
     p.force[i] += c.force;
     if (rotating(p))
       p.torque[i] += c.torque_i;
@@ -951,8 +978,8 @@ private:
         // Never frozen here (event_rk4 takes the frozen loop in evaluate): the plain law.
         State scratch{};
         State& state = history_of(wall_history_, i * planes_.size() + w, scratch);
-        const ContactResult c = wall_model_.template evaluate<false>(
-            wall_geometry(p, i, planes_[w], delta), state, dt_);
+        const ContactResult c =
+            wall_model_.template evaluate<false>(wall_geometry(p, i, w, delta), state, dt_);
         f += c.force;
         if (rotating(p))
           t += c.torque_i;
@@ -1015,7 +1042,7 @@ private:
       return kApart;
     if (!wall_model_.normal.clamps())
       return kActs; // no geometry needed: the force always acts
-    return wall_model_.normal_acts(wall_geometry(p, i, planes_[w], delta)) ? kActs : kClamped;
+    return wall_model_.normal_acts(wall_geometry(p, i, w, delta)) ? kActs : kClamped;
   }
   // Sized once and written by index: push_back's out-of-line growth path cost event_rk4 a call per
   // contact at every changed() test.

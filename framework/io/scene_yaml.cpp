@@ -349,7 +349,7 @@ void read_walls(const YamlReader& r, const YAML::Node& n, Scene& s) {
     } else {
       const YAML::Node p = n[i]["plane"];
       const std::string pk = key + ".plane";
-      r.allow_keys(p, pk, {"point", "normal", "name"});
+      r.allow_keys(p, pk, {"point", "normal", "name", "surface_velocity"});
       PlaneWall w;
       w.point = r.vector3(r.child(p, pk, "point"), pk + ".point");
       const Vec3 nrm = r.vector3(r.child(p, pk, "normal"), pk + ".normal");
@@ -358,6 +358,19 @@ void read_walls(const YamlReader& r, const YAML::Node& n, Scene& s) {
       w.normal = nrm.stableNormalized(); // scaled first: |n| of 1e308 or 1e-320 components
                                          // over- or underflows
       w.name = p["name"] ? r.text(p["name"], pk + ".name") : key;
+      if (const YAML::Node v = p["surface_velocity"]) {
+        // A belt moves in its plane; a velocity along the normal would move the plane itself
+        // (a piston), which a plane wall does not do. Rounding of a velocity written in the
+        // plane leaves a normal part of some 1e-16 of it; 1e-9 tells that from a mistake.
+        const Vec3 u = r.vector3(v, pk + ".surface_velocity");
+        if (!(std::abs(u.dot(w.normal)) <= 1e-9 * u.cwiseAbs().maxCoeff())) // no overflow
+          r.fail(pk + ".surface_velocity",
+                 fmt::format("must lie in the plane (its component along the normal is {:.6g} "
+                             "m/s): the surface of a plane wall moves, the plane does not",
+                             u.dot(w.normal)),
+                 v);
+        w.surface_velocity = u - u.dot(w.normal) * w.normal;
+      }
       s.walls.push_back(w);
     }
   }

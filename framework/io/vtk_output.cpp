@@ -333,6 +333,10 @@ void VtkSeriesWriter::write_walls(const std::vector<PlaneWall>& walls, const Par
   vtkNew<vtkCellArray> polys;
   vtkNew<vtkIntArray> index;
   index->SetName("wall_index");
+  // Each wall's surface velocity (a belt's direction and speed, for a glyph), m/s.
+  vtkNew<vtkDoubleArray> surface;
+  surface->SetName("surface_velocity");
+  surface->SetNumberOfComponents(3);
   for (std::size_t k = 0; k < walls.size(); ++k) {
     const std::vector<Vec3> poly = clip_plane_to_box(walls[k], lo, hi);
     if (poly.empty())
@@ -341,11 +345,14 @@ void VtkSeriesWriter::write_walls(const std::vector<PlaneWall>& walls, const Par
     for (const Vec3& q : poly)
       polys->InsertCellPoint(points->InsertNextPoint(q.x(), q.y(), q.z()));
     index->InsertNextValue(static_cast<int>(k));
+    const Vec3& u = walls[k].surface_velocity;
+    surface->InsertNextTuple3(u.x(), u.y(), u.z());
   }
   vtkNew<vtkPolyData> data;
   data->SetPoints(points);
   data->SetPolys(polys);
   data->GetCellData()->AddArray(index);
+  data->GetCellData()->AddArray(surface);
   write_polydata(data, fs::path(folder_) / kWallsFile, encoding_);
 }
 

@@ -37,6 +37,11 @@ bool scene_has_contacts(const Scene& scene) {
   return !scene.walls.empty() || scene_has_pair_contacts(scene);
 }
 
+bool scene_has_moving_surfaces(const Scene& scene) {
+  return std::any_of(scene.walls.begin(), scene.walls.end(),
+                     [](const PlaneWall& w) { return w.surface_velocity != Vec3::Zero(); });
+}
+
 NeighborMethod resolve_neighbor_method(const Scene& scene) {
   if (scene.particles.size() <= 1 || scene.neighbor_search.method == NeighborMethod::None)
     return NeighborMethod::None;

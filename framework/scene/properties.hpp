@@ -15,6 +15,8 @@ Particles make_particles(const Scene& scene);
 bool scene_has_pair_contacts(const Scene& scene);
 // Whether any contact at all is possible: walls, or pairs.
 bool scene_has_contacts(const Scene& scene);
+// Whether a wall's surface moves (a conveyor belt): a source of energy, like a gas.
+bool scene_has_moving_surfaces(const Scene& scene);
 // The search a scene gets: None for a single particle, otherwise what it asks for (event_rk4
 // needs a list with a skin).
 NeighborMethod resolve_neighbor_method(const Scene& scene);

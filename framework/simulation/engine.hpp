@@ -65,12 +65,14 @@ struct EnergyBalance {
   double rolling = 0.0;               // rolling dashpots, plastic rolling, constant torques
   double stiffness = 0.0; // the work of stiffnesses that follow the overlap (Mindlin, Hertz k_r)
   double initial = 0.0;   // J, the mechanical energy when accounting began
+  // J, the work of moving wall surfaces (conveyor belts) on the particles: energy fed in.
+  double boundary_work = 0.0;
   double mechanical() const {
     return kinetic_translational + kinetic_rotational + potential + stored;
   }
   double dissipated() const { return normal + tangential + sliding + rolling + stiffness; }
-  // mechanical + dissipated - initial, J: the integrator's error in the balance.
-  double error() const { return mechanical() + dissipated() - initial; }
+  // mechanical + dissipated - initial - boundary work, J: the integrator's error in the balance.
+  double error() const { return mechanical() + dissipated() - initial - boundary_work; }
 };
 
 template <class Integrator> class Engine {
@@ -257,6 +259,7 @@ private:
     ledger_.rolling += integrate(&ContactEnergy::rolling);
     ledger_.stiffness += integrate(&ContactEnergy::stiffness);
     ledger_.sliding += integrate(&ContactEnergy::sliding);
+    ledger_.boundary_work += integrate(&ContactEnergy::boundary);
     rolling_fed_ += integrate(&ContactEnergy::rolling_slip);
     before_previous_ = previous_;
     previous_ = now;

@@ -44,10 +44,11 @@ std::unique_ptr<ForceField> make_force_field(const Scene& scene, double dt) {
 // by only log 2 / log(rho) steps, while no physical run can reach it. Where the walls do not
 // stop a fall (an inclined plane, tilted gravity, a chute) no bound exists and the check is
 // off; the other checks (non-finite state, travel per step, a centre through a wall) remain.
-// A gas is a source of energy too (an updraft lifts particles): with one the check is off.
+// A gas is a source of energy too (an updraft lifts particles), and so is a moving wall surface
+// (a belt drives what it carries, for as long as it runs): with either the check is off.
 double kinetic_energy_bound(const Scene& scene, const Particles& p, const ForceField& forces) {
   const double inf = std::numeric_limits<double>::infinity();
-  if (scene.gas)
+  if (scene.gas || scene_has_moving_surfaces(scene))
     return inf;
   double energy = forces.normal_contact_energy(p);
   const double g = scene.gravity.norm();

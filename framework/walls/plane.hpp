@@ -12,6 +12,9 @@ struct PlaneWall {
   Vec3 point;  // any point on the plane, m
   Vec3 normal; // unit normal, into the domain
   std::string name;
+  // The velocity of the wall's surface, in its plane (a conveyor belt): the plane stays where it
+  // is, and a contact's relative velocity is the particle's less this. m/s; zero: at rest.
+  Vec3 surface_velocity = Vec3::Zero();
 
   double signed_distance(const Vec3& x) const { return normal.dot(x - point); }
   double overlap(const Vec3& x, double radius) const { return radius - signed_distance(x); }

@@ -6,7 +6,8 @@ requirement: >-
   A sphere set sliding without spin on a rough floor shall decelerate and spin up as the closed
   form with the contact's lever r - delta/2 says at every step of the sliding phase, stop
   slipping at its slip time and then roll at its rolling speed (5/7 u0 to the lever's delta/2)
-  within the sticking oscillation's bound, on a floor of any orientation, and, run as MFIX runs
+  within the sticking oscillation's bound, on a floor of any orientation, and on a belt (set down
+  at rest on a floor whose surface moves) the same relative to the belt; and, run as MFIX runs
   it, reproduce MFIX's published slip times and rolling speeds.
 source: >-
   MFIX verification manual, chapter 4, DEM04 (ball slipping on a rough surface), and MFiX 21.3's
@@ -16,8 +17,11 @@ settings:
   end_time: 0.02           # s, MFIX's TSTOP
   gravity: 9.81            # m/s^2, along the scene's -y (the floor's -normal)
   start: resting           # resting overlap m g / k_n (README); touching: zero overlap, as MFIX
-# Shared by the variants that start at the resting overlap (default, symplectic_euler, tilted);
-# each limit: the worst of the three variants' 27 runs, then the margin (README, "Tolerances").
+  floor: at_rest           # belt: the floor's surface moves at -u0 under the sphere set down at
+                           # rest, the same run seen from the belt (README, "On a belt")
+# Shared by the variants that start at the resting overlap (default, symplectic_euler, tilted and
+# the two on a belt); each limit: the worst of the first three variants' 27 runs, then the margin
+# (README, "Tolerances"); the belt's runs measured against them in README, "On a belt".
 tolerances:
   # Constant forces while sliding: every scheme is exact up to rounding (measured 9.7e-12 m/s
   # and 4.8e-8 rad/s on the tilted floor, 1.1e-13 and 3.9e-10 on the level one; margin 5).
@@ -49,6 +53,18 @@ variants:
     integrator: velocity_verlet
     time_step: {fraction_of_collision_time: 1.0e-2}
     floor_normal: [1.0, -2.0, 2.0]
+  # A conveyor: the sphere set down at rest on a belt running at -u0; every check is of the
+  # motion relative to the belt, which must be the default's and the tilted one's (the shared
+  # tolerances hold them: README, "On a belt").
+  belt:
+    integrator: velocity_verlet
+    time_step: {fraction_of_collision_time: 1.0e-2}
+    floor: belt
+  belt_tilted:
+    integrator: velocity_verlet
+    time_step: {fraction_of_collision_time: 1.0e-2}
+    floor_normal: [1.0, -2.0, 2.0]
+    floor: belt
   mfix_adams_bashforth:
     integrator: adams_bashforth_mfix
     time_step: {rule: mfix}

@@ -1,7 +1,8 @@
 // DEM04, a sphere slipping then rolling on a rough floor (MFIX verification manual, DEM04): the
 // sliding phase, the slip time and the rolling speed against the closed form
-// (analytic/slip_roll.hpp), and, run as MFIX runs it, MFIX's published slip times and speeds.
-// See README.md beside this file.
+// (analytic/slip_roll.hpp), and, run as MFIX runs it, MFIX's published slip times and speeds;
+// on a belt (the floor's surface at -u0, the sphere set down at rest), the same run seen from the
+// belt. See README.md beside this file.
 #include "analytic/slip_roll.hpp"
 #include "harness/case_config.hpp"
 #include "harness/mfix_table.hpp"
@@ -33,6 +34,7 @@ struct Variant {
   double end_time = 0;              // s
   bool touching = false;            // start at zero overlap (MFIX) instead of the resting overlap
   Vec3 floor_normal = Vec3::Zero(); // zero: the scene's
+  bool belt = false; // the sphere at rest on the floor's surface moving at -u0 (a conveyor)
   double tol_sliding_u = 0, tol_sliding_w = 0; // m/s, rad/s
   double tol_ts_rel = 0;                       // |t_s - t_s*| / t_s*; or, touching:
   double tol_ts_omega = 0;                     // |t_s - t_s*| omega_n
@@ -112,6 +114,12 @@ private:
     else if (start != "resting")
       throw InputError(c_.file(), key_of(name, "start"),
                        fmt::format("must be 'resting' or 'touching', not '{}'", start));
+    const std::string floor = c_.text(name, "floor");
+    if (floor == "belt")
+      v.belt = true;
+    else if (floor != "at_rest")
+      throw InputError(c_.file(), key_of(name, "floor"),
+                       fmt::format("must be 'at_rest' or 'belt', not '{}'", floor));
     if (c_.has(name, "floor_normal")) {
       const std::vector<double> n = c_.numbers(name, "floor_normal");
       if (n.size() != 3 || !(Vec3(n[0], n[1], n[2]).norm() > 0.0))
@@ -181,6 +189,13 @@ private:
                        "non-zero and parallel to the floor" +
                            fmt::format(" ({} {} {}, normal {} {} {})", p.velocity.x(),
                                        p.velocity.y(), p.velocity.z(), n.x(), n.y(), n.z()));
+    if (floor.surface_velocity != Vec3::Zero())
+      throw InputError(s.source, "walls", "DEM04's floor is at rest (the belt variants move it)");
+    // On a belt: the same motion relative to the floor's surface, from the sphere at rest.
+    if (v.belt) {
+      floor.surface_velocity = -p.velocity;
+      p.velocity = Vec3::Zero();
+    }
     // Resting: the spring holds the weight from the start, so the normal force is m g
     // throughout and the closed form's constant friction mu m g holds exactly. Touching (MFIX):
     // the undamped contact oscillates between 0 and 2 m g at omega_n = sqrt(k_n / m).
@@ -195,6 +210,7 @@ private:
   struct Reference {
     analytic::SlipRoll closed; // with the lever r - delta/2
     Vec3 n, t, e;              // floor normal, sliding direction, spin axis n x t
+    Vec3 belt;                 // the floor's surface velocity: u is taken relative to it
     double mass = 0, radius = 0, omega_n = 0, omega_t = 0;
   };
 
@@ -202,7 +218,9 @@ private:
     const Particles p = make_particles(s);
     Reference ref;
     ref.n = s.walls[0].normal;
-    ref.t = p.velocity[0].normalized();
+    ref.belt = s.walls[0].surface_velocity;
+    const Vec3 u0 = p.velocity[0] - ref.belt; // relative to the floor's surface
+    ref.t = u0.normalized();
     ref.e = ref.n.cross(ref.t);
     ref.mass = p.mass[0];
     ref.radius = p.radius[0];
@@ -210,7 +228,7 @@ private:
     const double k_t = s.contact.tangential.k_t_ratio * k_n;
     const double delta = ref.mass * g / k_n; // the mean overlap, resting or oscillating about it
     const double lever = ref.radius - 0.5 * delta;
-    ref.closed = {p.velocity[0].norm(),
+    ref.closed = {u0.norm(),
                   s.particles[0].angular_velocity.dot(ref.e),
                   s.contact.tangential.wall_friction(),
                   g,
@@ -240,6 +258,8 @@ private:
     result.point = point;
     result.table.columns = {"time_s",        "u_exact_m_s",  "u_vdem_m_s",
                             "w_exact_rad_s", "w_vdem_rad_s", "slip_m_s"};
+    if (v.belt) // what the belt does to the sphere, seen from the ground
+      result.table.columns.push_back("u_ground_m_s");
     const double sample_every = ts_exact / 10.0;
     double next_sample = 0.0;
     double prev_t = 0.0, prev_slip = cf.slip0(), prev_u = u0, prev_w = cf.w0;
@@ -247,7 +267,7 @@ private:
 
     const auto observe = [&](const auto& en) {
       const double t = en.time();
-      const Vec3& vel = en.particles().velocity[0];
+      const Vec3 vel = en.particles().velocity[0] - ref.belt;
       const Vec3& om = en.particles().angular_velocity[0];
       const double u = vel.dot(ref.t), w = om.dot(ref.e), slip = u - a * w;
       // The study's error: the whole run against the closed form continued past t_s by the
@@ -260,6 +280,8 @@ private:
       m.trajectory = std::max(m.trajectory, std::abs(u - u_exact) / amp_u);
       if (t >= next_sample - 0.5 * dt) {
         result.table.rows.push_back({t, cf.velocity(t), u, cf.spin(t), w, slip});
+        if (v.belt)
+          result.table.rows.back().push_back(u + ref.belt.dot(ref.t));
         next_sample += sample_every;
       }
       if (slipping && slip <= 0.0) {

@@ -149,6 +149,8 @@ template <class Engine> void print_summary(const Engine& e, double seconds) {
     fmt::print("  particle {}: x = [{:.9g}, {:.9g}, {:.9g}] m, v = [{:.6g}, {:.6g}, {:.6g}] m/s\n",
                p.id[i], p.position[i].x(), p.position[i].y(), p.position[i].z(), p.velocity[i].x(),
                p.velocity[i].y(), p.velocity[i].z());
+  if (p.size() > 10)
+    fmt::print("  ... and {} more particles\n", p.size() - 10);
   if constexpr (requires { e.integrator().unlocated_switches; })
     if (const long n = e.integrator().unlocated_switches; n > 0)
       fmt::print("warning: event_rk4 took the rest of {} step{} without locating a contact's "

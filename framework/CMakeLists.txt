@@ -5,6 +5,7 @@ add_library(vdem_framework
   forces/uniform_gas.cpp
   integrators/integrators.cpp
   neighbor/neighbor_search.cpp
+  scene/insertion.cpp
   scene/material_pairs.cpp
   scene/properties.cpp
   scene/stability.cpp

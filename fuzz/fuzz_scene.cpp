@@ -18,10 +18,11 @@ namespace {
 // Fuzz-only bounds on one execution's work (the loader allows a scene to run for up to 1e12
 // steps on up to 1024 threads, which is right for a user and wrong for a fuzzer): a few steps
 // exercise compose, the first force evaluations and the health checks, one thread keeps an
-// execution inside one process's core. The particle count is bounded by the input's length
-// (-max_len in tools/fuzz.sh).
+// execution inside one process's core. The particles listed are bounded by the input's length
+// (-max_len in tools/fuzz.sh), those inserted here (data/scenes/insert_bed.yaml's 2645 pass).
 constexpr long kFuzzMaxSteps = 3;
 constexpr int kFuzzThreads = 1;
+constexpr long kFuzzMaxInserted = 4000;
 
 } // namespace
 
@@ -31,7 +32,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return -1; // not added to the corpus
   const std::string path = vdem::fuzz::write_input("scene.yaml", text).string();
   try {
-    vdem::Scene scene = vdem::load_scene(path);
+    vdem::Scene scene = vdem::load_scene(path, vdem::SceneLimits{kFuzzMaxInserted});
     // As `vdem run`: compose runs the step check under the refuse policy, the command line under
     // warn (once each: the check solves eigenproblems, the costliest part of an execution).
     if (scene.stability_check == vdem::Scene::StabilityPolicy::Warn)

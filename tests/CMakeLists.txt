@@ -20,6 +20,7 @@ add_executable(vdem_unit_tests
   test_gas.cpp
   test_gravity_and_walls.cpp
   test_harness_helpers.cpp
+  test_insertion.cpp
   test_integrators.cpp
   test_neighbor.cpp
   test_probes.cpp
@@ -300,6 +301,15 @@ add_test(NAME scenes.conveyor
           $<TARGET_FILE:vdem> ${PROJECT_SOURCE_DIR}/data/scenes/conveyor.yaml
           ${CMAKE_CURRENT_BINARY_DIR}/conveyor)
 set_tests_properties(scenes.conveyor PROPERTIES LABELS unit TIMEOUT 300)
+
+# The example scene of insertion: both blocks placed (645 steel spheres at a solid fraction of
+# 0.15, 2000 glass ones), and the bed falls for 0.05 s.
+add_test(NAME scenes.insert_bed
+  COMMAND ${CMAKE_COMMAND}
+          "-DCOMMAND=$<TARGET_FILE:vdem>;run;--quiet;${PROJECT_SOURCE_DIR}/data/scenes/insert_bed.yaml;--output-dir;${CMAKE_CURRENT_BINARY_DIR}/insert_bed"
+          -DEXPECT_CODE=0 "-DEXPECT_STDOUT=and 2635 more particles.*11 VTK frames"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
+set_tests_properties(scenes.insert_bed PROPERTIES LABELS unit TIMEOUT 300)
 
 # The fuzzers' dictionary lists the scene keys io/scene_yaml.cpp allows, regenerated from it
 # (tools/fuzz/make_dict.py): a key added to the loader and not to fuzz/scene.dict fails here.

@@ -1,6 +1,7 @@
 #include "io/scene_yaml.hpp"
 #include "io/yaml_reader.hpp"
 
+#include "scene/insertion.hpp"
 #include "scene/material_pairs.hpp"
 #include "scene/properties.hpp"
 #include "scene/start_checks.hpp"
@@ -474,6 +475,208 @@ void read_particles(const YamlReader& r, const YAML::Node& n, Scene& s) {
   }
 }
 
+int material_index(const YamlReader& r, const Scene& s, const YAML::Node& n,
+                   const std::string& key) {
+  const std::string name = r.text(n, key);
+  for (std::size_t m = 0; m < s.materials.size(); ++m)
+    if (s.materials[m].name == name)
+      return static_cast<int>(m);
+  r.fail(key, fmt::format("unknown material '{}'", shown(name)), n);
+}
+
+// A truncation must keep this share of its distribution: draws by rejection then take at most
+// 1000 tries a radius on average (and a bound this narrow is a mistake).
+constexpr double kMinTruncatedMass = 1e-3;
+
+// The share of a normal (mean mu, std sigma) in [lo, hi].
+double normal_mass(double mu, double sigma, double lo, double hi) {
+  const auto cdf = [&](double x) { return 0.5 * std::erfc(-(x - mu) / (sigma * std::sqrt(2.0))); };
+  return cdf(hi) - cdf(lo);
+}
+
+// insert[i].radius: a number, or one of uniform / normal / log_normal / list.
+SizeDistribution read_size_distribution(const YamlReader& r, const YAML::Node& n,
+                                        const std::string& key) {
+  SizeDistribution d;
+  if (n.IsScalar()) {
+    d.radius = positive(r, n, key);
+    return d;
+  }
+  r.allow_keys(n, key, {"uniform", "normal", "log_normal", "list"});
+  if (n.size() != 1)
+    r.fail(key, "must be a radius, or hold exactly one of uniform, normal, log_normal, list", n);
+  const auto bounded = [&](const YAML::Node& b, const std::string& k, double lo, double hi) {
+    d.min = b["min"] ? positive(r, b["min"], k + ".min") : lo;
+    d.max = b["max"] ? positive(r, b["max"], k + ".max") : hi;
+    if (!(d.min > 0.0))
+      r.fail(k + ".min", fmt::format("the default {} is not > 0: give min > 0", d.min), b);
+    if (!(d.max > d.min))
+      r.fail(k + ".max", fmt::format("must exceed min ({} m)", d.min), b);
+  };
+  if (const YAML::Node u = n["uniform"]) {
+    const std::string k = key + ".uniform";
+    r.allow_keys(u, k, {"min", "max"});
+    d.kind = SizeDistribution::Kind::Uniform;
+    d.min = positive(r, r.child(u, k, "min"), k + ".min");
+    d.max = positive(r, r.child(u, k, "max"), k + ".max");
+    if (!(d.max > d.min))
+      r.fail(k + ".max", fmt::format("must exceed min ({} m)", d.min), u["max"]);
+  } else if (const YAML::Node g = n["normal"]) {
+    const std::string k = key + ".normal";
+    r.allow_keys(g, k, {"mean", "std", "min", "max"});
+    d.kind = SizeDistribution::Kind::Normal;
+    d.mean = positive(r, r.child(g, k, "mean"), k + ".mean");
+    d.std = positive(r, r.child(g, k, "std"), k + ".std");
+    bounded(g, k, d.mean - 3.0 * d.std, d.mean + 3.0 * d.std); // +- 3 std by default
+    if (!(normal_mass(d.mean, d.std, d.min, d.max) >= kMinTruncatedMass))
+      r.fail(k,
+             fmt::format("[min, max] = [{}, {}] m holds less than 1e-3 of the distribution", d.min,
+                         d.max),
+             g);
+  } else if (const YAML::Node l = n["log_normal"]) {
+    const std::string k = key + ".log_normal";
+    r.allow_keys(l, k, {"median", "sigma", "min", "max"});
+    d.kind = SizeDistribution::Kind::LogNormal;
+    d.median = positive(r, r.child(l, k, "median"), k + ".median");
+    d.sigma = positive(r, r.child(l, k, "sigma"), k + ".sigma");
+    if (d.sigma > 3.0)
+      r.fail(k + ".sigma",
+             fmt::format("{} spreads the radii over more than 1e15: at most 3", d.sigma),
+             l["sigma"]);
+    // ln r is normal: +- 6 sigma by default (1e-9 of the draws beyond).
+    bounded(l, k, d.median * std::exp(-6.0 * d.sigma), d.median * std::exp(6.0 * d.sigma));
+    if (!(normal_mass(std::log(d.median), d.sigma, std::log(d.min), std::log(d.max)) >=
+          kMinTruncatedMass))
+      r.fail(k,
+             fmt::format("[min, max] = [{}, {}] m holds less than 1e-3 of the distribution", d.min,
+                         d.max),
+             l);
+  } else {
+    const YAML::Node t = n["list"];
+    const std::string k = key + ".list";
+    r.allow_keys(t, k, {"radii", "fractions", "basis"});
+    d.kind = SizeDistribution::Kind::List;
+    const YAML::Node rs = r.child(t, k, "radii"), fs = r.child(t, k, "fractions");
+    if (!rs.IsSequence() || rs.size() == 0)
+      r.fail(k + ".radii", "must be a non-empty list of radii", rs);
+    if (!fs.IsSequence() || fs.size() != rs.size())
+      r.fail(k + ".fractions",
+             fmt::format("must be a list of {} fractions, one a radius", rs.size()), fs);
+    double sum = 0.0;
+    for (std::size_t i = 0; i < rs.size(); ++i) {
+      d.radii.push_back(positive(r, rs[i], fmt::format("{}.radii[{}]", k, i)));
+      const double f = r.number(fs[i], fmt::format("{}.fractions[{}]", k, i));
+      if (f < 0.0)
+        r.fail(fmt::format("{}.fractions[{}]", k, i), fmt::format("must be >= 0, got {}", f),
+               fs[i]);
+      d.fractions.push_back(f);
+      sum += f;
+    }
+    if (!(std::abs(sum - 1.0) <= 1e-9))
+      r.fail(k + ".fractions", fmt::format("must sum to 1, got {:.12g}", sum), fs);
+    if (const YAML::Node b = t["basis"]) {
+      const std::string v = r.text(b, k + ".basis");
+      if (v != "number" && v != "volume")
+        r.fail(k + ".basis", fmt::format("must be number or volume, got '{}'", shown(v)), b);
+      d.by_volume = v == "volume";
+    }
+  }
+  return d;
+}
+
+InsertRegion read_region(const YamlReader& r, const YAML::Node& n, const std::string& key) {
+  r.allow_keys(n, key, {"box", "cylinder"});
+  if (n.size() != 1)
+    r.fail(key, "must hold exactly one of box or cylinder", n);
+  InsertRegion g;
+  if (const YAML::Node b = n["box"]) {
+    const std::string k = key + ".box";
+    r.allow_keys(b, k, {"min", "max"});
+    g.min = r.vector3(r.child(b, k, "min"), k + ".min");
+    g.max = r.vector3(r.child(b, k, "max"), k + ".max");
+    if (!(g.max.array() > g.min.array()).all())
+      r.fail(k, "max must exceed min in every coordinate", b);
+    return g;
+  }
+  const YAML::Node c = n["cylinder"];
+  const std::string k = key + ".cylinder";
+  r.allow_keys(c, k, {"base", "axis", "radius", "length"});
+  g.kind = InsertRegion::Kind::Cylinder;
+  g.base = r.vector3(r.child(c, k, "base"), k + ".base");
+  const Vec3 a = r.vector3(r.child(c, k, "axis"), k + ".axis");
+  if (a.cwiseAbs().maxCoeff() == 0.0)
+    r.fail(k + ".axis", "must not be the zero vector", c["axis"]);
+  g.axis = a.stableNormalized();
+  g.radius = positive(r, r.child(c, k, "radius"), k + ".radius");
+  g.length = positive(r, r.child(c, k, "length"), k + ".length");
+  return g;
+}
+
+// insert: [{region, count | solid_fraction, radius, material, velocity, seed, attempts}]:
+// particles placed at random in a region (scene/insertion.hpp), after the listed ones.
+void read_insert(const YamlReader& r, const YAML::Node& n, Scene& s, const SceneLimits& limits) {
+  if (!n.IsSequence() || n.size() == 0)
+    r.fail("insert",
+           "must be a non-empty list of {region, count or solid_fraction, radius, "
+           "material}",
+           n);
+  long inserted = 0;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string key = fmt::format("insert[{}]", i);
+    const YAML::Node b = n[i];
+    r.allow_keys(b, key,
+                 {"region", "count", "solid_fraction", "radius", "material", "velocity", "seed",
+                  "attempts"});
+    InsertSpec spec;
+    spec.region = read_region(r, r.child(b, key, "region"), key + ".region");
+    if (b["count"].IsDefined() == b["solid_fraction"].IsDefined())
+      r.fail(key, "must hold exactly one of count or solid_fraction", b);
+    // What the blocks before this one left of the limit.
+    spec.max_count = limits.max_inserted - inserted;
+    if (const YAML::Node c = b["count"]) {
+      const long v = r.integer(c, key + ".count");
+      if (v < 1 || v > spec.max_count)
+        r.fail(key + ".count",
+               fmt::format("must be from 1 to {}, got {}{}", spec.max_count, v,
+                           inserted > 0 ? fmt::format(" ({} in all, {} inserted before)",
+                                                      limits.max_inserted, inserted)
+                                        : ""),
+               c);
+      spec.count = v;
+    } else {
+      const YAML::Node f = b["solid_fraction"];
+      const double v = r.number(f, key + ".solid_fraction");
+      // 0.74 is the densest packing of equal spheres; random placement stops well before it.
+      if (!(v > 0.0 && v < 0.74))
+        r.fail(key + ".solid_fraction", fmt::format("must be in (0, 0.74), got {}", v), f);
+      spec.solid_fraction = v;
+    }
+    spec.size = read_size_distribution(r, r.child(b, key, "radius"), key + ".radius");
+    spec.material = material_index(r, s, r.child(b, key, "material"), key + ".material");
+    if (b["velocity"])
+      spec.velocity = r.vector3(b["velocity"], key + ".velocity");
+    if (const YAML::Node v = b["seed"]) {
+      const long seed = r.integer(v, key + ".seed");
+      if (seed < 0)
+        r.fail(key + ".seed", fmt::format("must be >= 0, got {}", seed), v);
+      spec.seed = static_cast<std::uint64_t>(seed);
+    }
+    if (const YAML::Node a = b["attempts"]) {
+      const long v = r.integer(a, key + ".attempts");
+      if (v < 1 || v > 1000000)
+        r.fail(key + ".attempts", fmt::format("must be from 1 to 1000000, got {}", v), a);
+      spec.attempts = v;
+    }
+    try {
+      std::vector<ParticleSpec> placed = insert_particles(spec, s.particles, s.walls);
+      inserted += static_cast<long>(placed.size());
+      s.particles.insert(s.particles.end(), placed.begin(), placed.end());
+    } catch (const InsertionError& e) {
+      r.fail(key, e.what(), b);
+    }
+  }
+}
+
 void read_time_step(const YamlReader& r, const YAML::Node& n, Scene& s) {
   r.allow_keys(n, "time_step", {"value", "fraction_of_collision_time", "rule"});
   if (n.size() != 1)
@@ -606,8 +809,9 @@ std::string canonical(const YAML::Node& n) {
 // Scene::fingerprint: the keys that determine the numbers, each by the hash of its canonical
 // value; the particles by their loaded values (a particle file's content, not its name).
 void fill_fingerprint(const YAML::Node& root, Scene& s) {
-  static const std::set<std::string> not_numbers = {"end_time",        "outputs",   "checkpoint",
-                                                    "stability_check", "particles", "energy"};
+  // The particles count by their loaded values below, inserted ones too.
+  static const std::set<std::string> not_numbers = {
+      "end_time", "outputs", "checkpoint", "stability_check", "particles", "insert", "energy"};
   for (const auto& kv : root) {
     const auto key = kv.first.as<std::string>();
     if (!not_numbers.contains(key))
@@ -624,11 +828,11 @@ void fill_fingerprint(const YAML::Node& root, Scene& s) {
   std::sort(s.fingerprint.begin(), s.fingerprint.end());
 }
 
-Scene read_scene(const YamlReader& r, const YAML::Node& root) {
+Scene read_scene(const YamlReader& r, const YAML::Node& root, const SceneLimits& limits) {
   r.allow_keys(root, "",
-               {"gravity", "materials", "contact", "walls", "particles", "gas", "integrator",
-                "time_step", "end_time", "outputs", "checkpoint", "neighbor_search", "threads",
-                "allow_initial_overlap", "allow_initial_wall_overlap", "stability_check",
+               {"gravity", "materials", "contact", "walls", "particles", "insert", "gas",
+                "integrator", "time_step", "end_time", "outputs", "checkpoint", "neighbor_search",
+                "threads", "allow_initial_overlap", "allow_initial_wall_overlap", "stability_check",
                 "energy"});
   Scene s;
   s.source = r.file();
@@ -638,7 +842,10 @@ Scene read_scene(const YamlReader& r, const YAML::Node& root) {
   read_contact(r, r.child(root, "", "contact"), s);
   if (root["walls"])
     read_walls(r, root["walls"], s);
-  read_particles(r, r.child(root, "", "particles"), s);
+  if (root["particles"] || !root["insert"])
+    read_particles(r, r.child(root, "", "particles"), s);
+  if (root["insert"])
+    read_insert(r, root["insert"], s, limits);
   if (root["gas"])
     read_gas(r, root["gas"], s);
   if (root["neighbor_search"])
@@ -757,7 +964,8 @@ void validate_scene(const Scene& s) {
   check_output_cadences(s);
 }
 
-Scene parse_scene(const std::string& text, const std::string& source_name) {
+Scene parse_scene(const std::string& text, const std::string& source_name,
+                  const SceneLimits& limits) {
   const YamlReader r(source_name);
   YAML::Node root;
   try {
@@ -768,17 +976,17 @@ Scene parse_scene(const std::string& text, const std::string& source_name) {
   if (!root.IsDefined() || root.IsNull())
     r.fail("(document)", "the file is empty");
   try {
-    return read_scene(r, root);
+    return read_scene(r, root, limits);
   } catch (const YAML::Exception& e) {
     // Anything yaml-cpp throws past the checks above still becomes a one-line error.
     throw InputError(source_name, "(document)", e.msg, e.mark.line);
   }
 }
 
-Scene load_scene(const std::string& path) {
+Scene load_scene(const std::string& path, const SceneLimits& limits) {
   const YAML::Node root = load_yaml_file(path);
   try {
-    return read_scene(YamlReader(path), root);
+    return read_scene(YamlReader(path), root, limits);
   } catch (const YAML::Exception& e) {
     throw InputError(path, "(document)", e.msg, e.mark.line);
   }

@@ -438,6 +438,9 @@ TEST(SceneYaml, ParticleFileLinesAreWholeOrRefusedWithFileAndLine) {
   EXPECT_NE(error("0.3 0.5 0.5\n").find(p + ":1: expected 'x y z r' with r > 0"),
             std::string::npos);
   EXPECT_NE(error("0.3 0.5 0.5 1e999\n").find(p + ":1: expected 'x y z r'"), std::string::npos);
+  EXPECT_NE(error("inf 0.5 0.5 0.1\n").find(p + ":1: expected 'x y z r'"), std::string::npos);
+  EXPECT_NE(error("0.3 0.5 0.5 0.1x\n").find(p + ":1: expected 'x y z r'"), std::string::npos);
+  EXPECT_EQ(error("+0.3 0.5 0.5 1e-1\n"), ""); // a sign and an exponent, as a stream reads them
   EXPECT_NE(error(std::string("0.3 0.5\0 0.5 0.1\n", 17)).find(p + ":1: holds a NUL byte"),
             std::string::npos);
   // The line bound: 1024 characters pass, 1025 do not (a binary file's endless line).
@@ -445,6 +448,69 @@ TEST(SceneYaml, ParticleFileLinesAreWholeOrRefusedWithFileAndLine) {
   EXPECT_EQ(error(padded + "\n"), "");
   EXPECT_NE(error(padded + " \n").find(p + ":1: longer than 1024 characters"), std::string::npos);
   EXPECT_NE(error("0.3 0.5 0.5 0.1\n" + std::string(1 << 20, 'x')).find(p + ":2: longer than"),
+            std::string::npos);
+}
+
+TEST(SceneYaml, ParticleFileColumnsCarryVelocitySpinAndMaterial) {
+  const auto dir = fresh_dir("particle_columns");
+  std::ofstream(dir / "p.csv", std::ios::binary)
+      << "# x, y, z, r, material, vx, vy, vz, wy\n"
+         "0.3, 0.5, 0.5, 0.1, glass, 1.0, 0, -2.5, 0\n"
+         "0.7,0.5,0.5,0.05,steel,0,0.25,0,4.0 # a comment\n";
+  const auto scene_text = [&](const std::string& particles, const std::string& contact) {
+    const std::string path = (dir / "scene.yaml").string();
+    std::ofstream(path) << replace(
+        replace(replace(kGood,
+                        "  - {position: [0.5, 0.5, 0.5], velocity: [0, 0, 0], radius: 0.1, "
+                        "material: glass}\n",
+                        "  " + particles + "\n"),
+                "  - {name: glass, density: 2600}",
+                "  - {name: glass, density: 2600}\n  - {name: steel, density: 7800}"),
+        "  end_of_contact: pull", "  end_of_contact: pull\n" + contact);
+    return path;
+  };
+  const std::string friction = "  tangential: {law: linear, k_t_ratio: 1.0, friction: 0.3}";
+  const Scene s = load_scene(
+      scene_text("{file: p.csv, columns: [x, y, z, r, material, vx, vy, vz, wy]}", friction));
+  ASSERT_EQ(s.particles.size(), 2u);
+  EXPECT_EQ(s.particles[0].material, 0);
+  EXPECT_EQ(s.particles[1].material, 1);
+  EXPECT_EQ(s.particles[0].velocity, Vec3(1.0, 0, -2.5));
+  EXPECT_EQ(s.particles[1].velocity, Vec3(0, 0.25, 0));
+  EXPECT_EQ(s.particles[1].angular_velocity, Vec3(0, 4.0, 0));
+  EXPECT_EQ(s.particles[1].radius, 0.05);
+  EXPECT_EQ(s.particles[1].position, Vec3(0.7, 0.5, 0.5));
+  // Refusals, each naming the key (or the file and line) and the problem.
+  const auto error = [&](const std::string& particles, bool with_friction = true) {
+    return error_of([&] { load_scene(scene_text(particles, with_friction ? friction : "")); });
+  };
+  const std::string p = (dir / "p.csv").string();
+  for (const auto& [particles, expected] : std::vector<std::pair<std::string, std::string>>{
+           {"{file: p.csv, columns: [x, y, z, radius]}",
+            "particles.columns[3]: unknown column 'radius' (known: x, y, z, r, vx"},
+           {"{file: p.csv, columns: [x, y, z, r, x]}", "particles.columns[4]: 'x' given twice"},
+           {"{file: p.csv, columns: [x, y, r, material]}",
+            "particles.columns: must include x, y, z and r (no 'z')"},
+           {"{file: p.csv, columns: [x, y, z, r, vx]}",
+            "particles.material: missing required key (or a material column)"},
+           {"{file: p.csv, material: glass, columns: [x, y, z, r, vx, vy, vz, wy]}",
+            p + ":2: expected 'x y z r vx vy vz wy' with r > 0, got '0.3, 0.5, 0.5, 0.1, glass"},
+           {"{file: p.csv, columns: [x, y, z, r, material, vx, vy, vz]}",
+            p + ":2: '0' after 'x y z r material vx vy vz' (only a '#' comment may follow)"},
+           {"{file: p.csv, columns: [x, y, z, r, material, vx, vy, vz, wy], material: sand}",
+            "particles.material: unknown material 'sand'"}}) {
+    const std::string msg = error(particles);
+    EXPECT_NE(msg.find(expected), std::string::npos) << expected << "\n  got: " << msg;
+  }
+  // A spin without a tangential law would never act.
+  const std::string no_torque =
+      error("{file: p.csv, columns: [x, y, z, r, material, vx, vy, vz, wy]}", false);
+  EXPECT_NE(no_torque.find(p + ":3: a spin, but no contact law here exerts torques"),
+            std::string::npos)
+      << no_torque;
+  std::ofstream(dir / "q.csv") << "0.3 0.5 0.5 0.1 sand\n";
+  EXPECT_NE(error("{file: q.csv, columns: [x, y, z, r, material]}")
+                .find((dir / "q.csv").string() + ":1: unknown material 'sand'"),
             std::string::npos);
 }
 

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -377,22 +378,68 @@ void read_walls(const YamlReader& r, const YAML::Node& n, Scene& s) {
   }
 }
 
-// particles: {file: x_y_z_r.txt, material: name}: one particle a line (x y z r, m; '#' starts
-// a comment), at rest, for scenes of many particles. The path is relative to the scene file.
-// The bounds keep a wrong file (binary, endless) from hanging the reader: 1 GiB is some 15
-// million lines of 70 characters.
+// particles: {file: x_y_z_r.txt, material: name, columns: [x, y, z, r, ...]}: one particle a
+// line, for scenes of many particles: its numbers (separated by spaces, tabs or commas) in the
+// order of `columns` (default x y z r: at rest, of `material`); '#' starts a comment. Columns:
+// x y z r (required), vx vy vz (m/s), wx wy wz (rad/s), material (a name; `material:` is then
+// only the default). The path is relative to the scene file. The bounds keep a wrong file
+// (binary, endless) from hanging the reader: 1 GiB is some 15 million lines of 70 characters.
 constexpr std::uintmax_t kMaxParticleFileBytes = std::uintmax_t{1} << 30;
 constexpr std::size_t kMaxParticleLineLength = 1024;
+constexpr std::array<const char*, 11> kParticleColumns = {"x",  "y",  "z",  "r",  "vx",      "vy",
+                                                          "vz", "wx", "wy", "wz", "material"};
 void read_particle_file(const YamlReader& r, const YAML::Node& n, Scene& s) {
-  r.allow_keys(n, "particles", {"file", "material"});
+  r.allow_keys(n, "particles", {"file", "material", "columns"});
   const std::string rel = r.text(r.child(n, "particles", "file"), "particles.file");
-  const std::string mat = r.text(r.child(n, "particles", "material"), "particles.material");
+  const auto material_named = [&](const std::string& name) {
+    for (std::size_t m = 0; m < s.materials.size(); ++m)
+      if (s.materials[m].name == name)
+        return static_cast<int>(m);
+    return -1;
+  };
+  // Each column: its index in kParticleColumns.
+  std::vector<std::size_t> columns = {0, 1, 2, 3};
+  if (const YAML::Node c = n["columns"]) {
+    if (!c.IsSequence() || c.size() == 0)
+      r.fail("particles.columns", "must be a list of column names", c);
+    columns.clear();
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      const std::string name = r.text(c[i], fmt::format("particles.columns[{}]", i));
+      const auto at = std::find_if(kParticleColumns.begin(), kParticleColumns.end(),
+                                   [&](const char* k) { return name == k; });
+      if (at == kParticleColumns.end())
+        r.fail(fmt::format("particles.columns[{}]", i),
+               fmt::format("unknown column '{}' (known: {})", shown(name),
+                           fmt::join(kParticleColumns, ", ")),
+               c[i]);
+      const auto k = static_cast<std::size_t>(at - kParticleColumns.begin());
+      if (std::find(columns.begin(), columns.end(), k) != columns.end())
+        r.fail(fmt::format("particles.columns[{}]", i),
+               fmt::format("'{}' given twice", shown(name)), c[i]);
+      columns.push_back(k);
+    }
+    for (std::size_t k = 0; k < 4; ++k)
+      if (std::find(columns.begin(), columns.end(), k) == columns.end())
+        r.fail("particles.columns",
+               fmt::format("must include x, y, z and r (no '{}')", kParticleColumns[k]), c);
+  }
+  const bool material_column =
+      std::find(columns.begin(), columns.end(), std::size_t{10}) != columns.end();
   int material = -1;
-  for (std::size_t m = 0; m < s.materials.size(); ++m)
-    if (s.materials[m].name == mat)
-      material = static_cast<int>(m);
-  if (material < 0)
-    r.fail("particles.material", fmt::format("unknown material '{}'", shown(mat)), n["material"]);
+  if (const YAML::Node m = n["material"]) {
+    const std::string mat = r.text(m, "particles.material");
+    material = material_named(mat);
+    if (material < 0)
+      r.fail("particles.material", fmt::format("unknown material '{}'", shown(mat)), m);
+  } else if (!material_column) {
+    r.fail("particles.material", "missing required key (or a material column)", n);
+  }
+  std::string layout; // as the messages show it: 'x y z r'
+  for (std::size_t k : columns) {
+    if (!layout.empty())
+      layout += ' ';
+    layout += kParticleColumns[k];
+  }
   const std::filesystem::path path = std::filesystem::path(r.file()).parent_path() / rel;
   if (const std::string problem = input_file_problem(path, kMaxParticleFileBytes); !problem.empty())
     r.fail("particles.file", fmt::format("'{}' {}", path.string(), problem), n["file"]);
@@ -416,22 +463,62 @@ void read_particle_file(const YamlReader& r, const YAML::Node& n, Scene& s) {
     // gcount counts the newline, except on a last line without one.
     const std::string line(buf.data(), static_cast<std::size_t>(in.gcount()) - (in.eof() ? 0 : 1));
     if (in.fail() || line.size() > kMaxParticleLineLength) // failed: the buffer filled first
-      bad_line(fmt::format("longer than {} characters: not a text file of 'x y z r' lines",
-                           kMaxParticleLineLength));
+      bad_line(fmt::format("longer than {} characters: not a text file of '{}' lines",
+                           kMaxParticleLineLength, layout));
     if (line.find('\0') != std::string::npos)
-      bad_line("holds a NUL byte: not a text file of 'x y z r' lines");
-    std::istringstream ls(line);
-    std::string word;
-    if (!(ls >> word) || word[0] == '#')
+      bad_line(fmt::format("holds a NUL byte: not a text file of '{}' lines", layout));
+    // Words split at spaces, tabs, CR and commas, up to a '#'.
+    std::vector<std::string_view> words;
+    for (std::size_t i = 0; i < line.size();) {
+      const auto separator = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == ','; };
+      while (i < line.size() && separator(line[i]))
+        ++i;
+      if (i == line.size() || line[i] == '#')
+        break;
+      const std::size_t start = i;
+      while (i < line.size() && !separator(line[i]))
+        ++i;
+      words.push_back(std::string_view(line).substr(start, i - start));
+    }
+    if (words.empty())
       continue; // blank or a comment
-    ls.seekg(0);
+    const auto expected = [&] {
+      bad_line(fmt::format("expected '{}' with r > 0, got '{}'", layout, shown(line)));
+    };
+    if (words.size() < columns.size())
+      expected();
     ParticleSpec p;
-    if (!(ls >> p.position.x() >> p.position.y() >> p.position.z() >> p.radius) ||
-        !(p.radius > 0.0))
-      bad_line(fmt::format("expected 'x y z r' with r > 0, got '{}'", shown(line)));
-    if (ls >> word && word[0] != '#')
-      bad_line(fmt::format("'{}' after 'x y z r' (only a '#' comment may follow)", shown(word)));
     p.material = material;
+    std::array<double, 10> v{}; // x y z r vx vy vz wx wy wz
+    for (std::size_t i = 0; i < columns.size(); ++i) {
+      if (columns[i] == 10) {
+        p.material = material_named(std::string(words[i]));
+        if (p.material < 0)
+          bad_line(fmt::format("unknown material '{}'", shown(words[i])));
+        continue;
+      }
+      // A whole finite number (from_chars: no locale, no stream per word; a '+' allowed).
+      std::string_view w = words[i];
+      if (w.size() > 1 && w[0] == '+')
+        w.remove_prefix(1);
+      double x = 0.0;
+      const auto [end, error] = std::from_chars(w.data(), w.data() + w.size(), x);
+      if (error != std::errc() || end != w.data() + w.size() || !std::isfinite(x))
+        expected();
+      v[columns[i]] = x;
+    }
+    if (words.size() > columns.size())
+      bad_line(fmt::format("'{}' after '{}' (only a '#' comment may follow)",
+                           shown(words[columns.size()]), layout));
+    p.position = Vec3(v[0], v[1], v[2]);
+    p.radius = v[3];
+    p.velocity = Vec3(v[4], v[5], v[6]);
+    p.angular_velocity = Vec3(v[7], v[8], v[9]);
+    if (!(p.radius > 0.0))
+      expected();
+    if (p.angular_velocity != Vec3::Zero() && s.contact.tangential.law == TangentialLaw::None)
+      bad_line("a spin, but no contact law here exerts torques (contact.tangential): it would "
+               "never act or change");
     s.particles.push_back(p);
     if (in.eof())
       break;

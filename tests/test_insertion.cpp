@@ -239,6 +239,37 @@ insert:
   std::visit([](auto& e) { e.run(1e-4); }, sim);
 }
 
+TEST(Insert, ALargeListedObstacleIsAvoidedWithoutLargeCells) {
+  // A 3 cm steel ball in a 10 cm box and 4000 spheres of 1 mm around it: none overlaps it (it
+  // sits in a grid of its own, so the small spheres' cells stay small).
+  const Scene s = scene_with(R"(walls: [{box: {min: [0, 0, 0], max: [0.1, 0.1, 0.1]}}]
+particles: [{position: [0.05, 0.05, 0.05], radius: 0.03, material: steel}]
+insert:
+  - region: {box: {min: [0, 0, 0], max: [0.1, 0.1, 0.1]}}
+    count: 4000
+    radius: 0.001
+    material: glass
+)");
+  ASSERT_EQ(s.particles.size(), 4001u);
+  double closest = 1.0;
+  for (std::size_t i = 1; i < s.particles.size(); ++i)
+    closest = std::min(closest, (s.particles[i].position - s.particles[0].position).norm() - 0.031);
+  std::printf("closest to the obstacle: gap %.3g m\n", closest);
+  EXPECT_GE(closest, 0.0);
+}
+
+TEST(Insert, ARegionIsCheckedAgainstTheRadiiDrawnNotTheBounds) {
+  // A log-normal's default upper bound here is 1 mm e^(6 x 0.5) = 20 mm, more than the 15 mm
+  // half-width of the box; no draw of 200 comes near it, so the block fills.
+  const Scene s = scene_with(R"(insert:
+  - region: {box: {min: [0, 0, 0], max: [0.03, 0.03, 0.03]}}
+    count: 200
+    radius: {log_normal: {median: 0.001, sigma: 0.5}}
+    material: glass
+)");
+  EXPECT_EQ(s.particles.size(), 200u);
+}
+
 TEST(Insert, ACylinderBlockFillsItsTiltedCylinderUniformly) {
   const Vec3 axis = Vec3(1, 1, 2).normalized(), base(0.1, -0.2, 0.3);
   const double radius = 0.05, length = 0.2, r = 0.002;
@@ -289,9 +320,30 @@ TEST(Insert, ASolidFractionStopsAtTheFirstDrawThatReachesIt) {
   std::printf("solid fraction 0.25: %zu particles, fraction %.5f\n", s.particles.size(),
               total / 1.25e-4);
   EXPECT_GE(total, target);
-  EXPECT_LT(total - volume(largest),
-            target); // the last draw crossed it (it is at most the largest)
+  EXPECT_LT(total - volume(largest), target);
   EXPECT_LT(worst_pair_overlap(s.particles), 0.0);
+  // The stream replayed: the draws are exactly those up to the first whose volume reaches the
+  // target, in draw order (placement sorts them, so compare as sorted lists).
+  SizeDistribution d;
+  d.kind = SizeDistribution::Kind::LogNormal;
+  d.median = 0.0015;
+  d.sigma = 0.25;
+  d.min = d.median * std::exp(-6.0 * d.sigma);
+  d.max = d.median * std::exp(6.0 * d.sigma);
+  InsertionRandom random(5);
+  std::vector<double> drawn;
+  double v = 0.0;
+  while (v < target) {
+    drawn.push_back(draw_radius(d, random));
+    v += volume(drawn.back());
+  }
+  EXPECT_LT(v - volume(drawn.back()), target); // the last draw is the one that crossed it
+  std::vector<double> placed;
+  for (const ParticleSpec& p : s.particles)
+    placed.push_back(p.radius);
+  std::sort(drawn.begin(), drawn.end());
+  std::sort(placed.begin(), placed.end());
+  EXPECT_EQ(placed, drawn);
 }
 
 TEST(Insert, TheSameSeedGivesTheSameSceneAndAnotherSeedAnother) {
@@ -330,7 +382,7 @@ TEST(Insert, BadBlocksAreInputErrorsNamingTheKey) {
       {region + "    count: 100000\n    radius: 0.001\n    material: glass\n",
        "insert[0]: placed "},
       {region + "    count: 1\n    radius: 0.006\n    material: glass\n",
-       "insert[0]: the region is too small for the largest radius, 0.006 m"},
+       "insert[0]: the region is too small for the largest radius drawn, 0.006 m"},
       {region + "    count: 10\n    solid_fraction: 0.1\n    radius: 0.001\n    material: glass\n",
        "insert[0]: must hold exactly one of count or solid_fraction"},
       {region + "    solid_fraction: 0.8\n    radius: 0.001\n    material: glass\n",

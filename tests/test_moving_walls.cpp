@@ -3,6 +3,7 @@
 // from the belt (Galilean invariance), for every integrator and tangential law; the belt's work
 // closes the energy balance and matches rigid-body theory; a frictionless contact ignores it.
 #include "io/scene_yaml.hpp"
+#include "scene/properties.hpp"
 #include "simulation/simulation.hpp"
 
 #include <fmt/format.h>
@@ -220,3 +221,18 @@ TEST(Belt, TheBeltsWorkClosesTheEnergyBalanceAndMatchesRigidBodyTheory) {
 }
 
 } // namespace
+
+// The speed the step checks assume a particle can reach adds the belt's: a sphere set down at
+// rest on a belt at U can be carried to U before it meets anything.
+TEST(Belt, TheReachableSpeedIncludesTheBeltsWhereFrictionDrives) {
+  const Vec3 belt = 0.2 * kAlong;
+  const Scene rough =
+      parse_scene(scene_text("linear", "velocity_verlet", Vec3::Zero(), belt, 0.01), "rough.yaml");
+  const Scene at_rest = parse_scene(
+      scene_text("linear", "velocity_verlet", Vec3::Zero(), Vec3::Zero(), 0.01), "rest.yaml");
+  const Scene smooth = parse_scene(
+      scene_text("frictionless", "velocity_verlet", Vec3::Zero(), belt, 0.01), "smooth.yaml");
+  const double base = reachable_speed(at_rest, at_rest.particles[0]);
+  EXPECT_DOUBLE_EQ(reachable_speed(rough, rough.particles[0]), base + 0.2);
+  EXPECT_DOUBLE_EQ(reachable_speed(smooth, smooth.particles[0]), base);
+}

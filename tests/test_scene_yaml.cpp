@@ -360,8 +360,13 @@ TEST(SceneYaml, APlaneSurfaceMovesInItsPlaneOnly) {
   ASSERT_EQ(s.walls.size(), 1u);
   EXPECT_EQ(s.walls[0].surface_velocity.dot(s.walls[0].normal), 0.0);
   EXPECT_LT((s.walls[0].surface_velocity - Vec3(-0.5, 0.25, 0.5)).norm(), 1e-15);
-  EXPECT_TRUE(scene_has_moving_surfaces(s));
-  EXPECT_FALSE(scene_has_moving_surfaces(with("{point: [0, 0, 0], normal: [0, 0, 1]}")));
+  // A source of energy only where friction lets the surface drive particles.
+  EXPECT_FALSE(scene_has_moving_surfaces(s));
+  Scene rough = s;
+  rough.contact.tangential.law = TangentialLaw::Linear;
+  EXPECT_TRUE(scene_has_moving_surfaces(rough));
+  rough.walls[0].surface_velocity = Vec3::Zero();
+  EXPECT_FALSE(scene_has_moving_surfaces(rough));
   EXPECT_EQ(with("{point: [0, 0, 0], normal: [0, 0, 1]}").walls[0].surface_velocity, Vec3::Zero());
   // Along the normal (a piston), even by a little, or of a size that overflows |u|: refused.
   for (const char* u : {"[0, 0, 1]", "[1, 0, 1.0e-6]", "[1.0e308, 1.0e308, 1.0e308]"}) {
@@ -441,6 +446,8 @@ TEST(SceneYaml, ParticleFileLinesAreWholeOrRefusedWithFileAndLine) {
   EXPECT_NE(error("inf 0.5 0.5 0.1\n").find(p + ":1: expected 'x y z r'"), std::string::npos);
   EXPECT_NE(error("0.3 0.5 0.5 0.1x\n").find(p + ":1: expected 'x y z r'"), std::string::npos);
   EXPECT_EQ(error("+0.3 0.5 0.5 1e-1\n"), ""); // a sign and an exponent, as a stream reads them
+  EXPECT_NE(error("+-0.3 0.5 0.5 0.1\n").find(p + ":1: expected 'x y z r'"), std::string::npos);
+  EXPECT_EQ(error("0.3 0.5 0.5 0.1#a comment that ends the radius\n"), "");
   EXPECT_NE(error(std::string("0.3 0.5\0 0.5 0.1\n", 17)).find(p + ":1: holds a NUL byte"),
             std::string::npos);
   // The line bound: 1024 characters pass, 1025 do not (a binary file's endless line).
@@ -497,7 +504,10 @@ TEST(SceneYaml, ParticleFileColumnsCarryVelocitySpinAndMaterial) {
             p + ":2: expected 'x y z r vx vy vz wy' with r > 0, got '0.3, 0.5, 0.5, 0.1, glass"},
            {"{file: p.csv, columns: [x, y, z, r, material, vx, vy, vz]}",
             p + ":2: '0' after 'x y z r material vx vy vz' (only a '#' comment may follow)"},
-           {"{file: p.csv, columns: [x, y, z, r, material, vx, vy, vz, wy], material: sand}",
+           {"{file: p.csv, columns: [x, y, z, r, material, vx, vy, vz, wy], material: glass}",
+            "particles.material: the file has a material column: give the material there or "
+            "here, not both"},
+           {"{file: p.csv, columns: [x, y, z, r, vx], material: sand}",
             "particles.material: unknown material 'sand'"}}) {
     const std::string msg = error(particles);
     EXPECT_NE(msg.find(expected), std::string::npos) << expected << "\n  got: " << msg;

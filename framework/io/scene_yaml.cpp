@@ -381,8 +381,8 @@ void read_walls(const YamlReader& r, const YAML::Node& n, Scene& s) {
 // particles: {file: x_y_z_r.txt, material: name, columns: [x, y, z, r, ...]}: one particle a
 // line, for scenes of many particles: its numbers (separated by spaces, tabs or commas) in the
 // order of `columns` (default x y z r: at rest, of `material`); '#' starts a comment. Columns:
-// x y z r (required), vx vy vz (m/s), wx wy wz (rad/s), material (a name; `material:` is then
-// only the default). The path is relative to the scene file. The bounds keep a wrong file
+// x y z r (required), vx vy vz (m/s), wx wy wz (rad/s), material (a name on every line, in place
+// of `material:`). The path is relative to the scene file. The bounds keep a wrong file
 // (binary, endless) from hanging the reader: 1 GiB is some 15 million lines of 70 characters.
 constexpr std::uintmax_t kMaxParticleFileBytes = std::uintmax_t{1} << 30;
 constexpr std::size_t kMaxParticleLineLength = 1024;
@@ -426,6 +426,10 @@ void read_particle_file(const YamlReader& r, const YAML::Node& n, Scene& s) {
   const bool material_column =
       std::find(columns.begin(), columns.end(), std::size_t{10}) != columns.end();
   int material = -1;
+  if (material_column && n["material"])
+    r.fail("particles.material",
+           "the file has a material column: give the material there or here, not both",
+           n["material"]);
   if (const YAML::Node m = n["material"]) {
     const std::string mat = r.text(m, "particles.material");
     material = material_named(mat);
@@ -467,18 +471,20 @@ void read_particle_file(const YamlReader& r, const YAML::Node& n, Scene& s) {
                            kMaxParticleLineLength, layout));
     if (line.find('\0') != std::string::npos)
       bad_line(fmt::format("holds a NUL byte: not a text file of '{}' lines", layout));
-    // Words split at spaces, tabs, CR and commas, up to a '#'.
+    // Words split at spaces, tabs, CR and commas, up to a '#' (which may end a word: 0.1#c).
     std::vector<std::string_view> words;
-    for (std::size_t i = 0; i < line.size();) {
+    {
+      const std::string_view text = std::string_view(line).substr(0, line.find('#'));
       const auto separator = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == ','; };
-      while (i < line.size() && separator(line[i]))
-        ++i;
-      if (i == line.size() || line[i] == '#')
-        break;
-      const std::size_t start = i;
-      while (i < line.size() && !separator(line[i]))
-        ++i;
-      words.push_back(std::string_view(line).substr(start, i - start));
+      for (std::size_t i = 0; i < text.size();) {
+        while (i < text.size() && separator(text[i]))
+          ++i;
+        const std::size_t start = i;
+        while (i < text.size() && !separator(text[i]))
+          ++i;
+        if (i > start)
+          words.push_back(text.substr(start, i - start));
+      }
     }
     if (words.empty())
       continue; // blank or a comment
@@ -499,7 +505,7 @@ void read_particle_file(const YamlReader& r, const YAML::Node& n, Scene& s) {
       }
       // A whole finite number (from_chars: no locale, no stream per word; a '+' allowed).
       std::string_view w = words[i];
-      if (w.size() > 1 && w[0] == '+')
+      if (w.size() > 1 && w[0] == '+' && w[1] != '-')
         w.remove_prefix(1);
       double x = 0.0;
       const auto [end, error] = std::from_chars(w.data(), w.data() + w.size(), x);

@@ -29,17 +29,6 @@ double InsertionRandom::normal() {
   return r * std::cos(t);
 }
 
-double SizeDistribution::largest() const {
-  switch (kind) {
-  case Kind::Constant:
-    return radius;
-  case Kind::List:
-    return *std::max_element(radii.begin(), radii.end());
-  default:
-    return max;
-  }
-}
-
 std::vector<double> SizeDistribution::number_fractions() const {
   std::vector<double> p(fractions);
   if (by_volume) // f_k of the volume is f_k / r_k^3 of the count, normalised
@@ -82,14 +71,24 @@ double draw_radius(const SizeDistribution& d, InsertionRandom& random) {
   case Kind::LogNormal:
     return truncated([&] { return d.median * std::exp(d.sigma * random.normal()); }, d.min, d.max);
   case Kind::List: {
-    const std::vector<double> p = d.number_fractions();
-    double u = random.uniform();
-    for (std::size_t k = 0; k + 1 < p.size(); ++k) {
-      if (u < p[k])
+    // The weights by number, summed and scanned without a vector: a draw allocates nothing.
+    const auto weight = [&](std::size_t k) {
+      const double r = d.radii[k];
+      return d.by_volume ? d.fractions[k] / (r * r * r) : d.fractions[k];
+    };
+    double sum = 0.0;
+    for (std::size_t k = 0; k < d.radii.size(); ++k)
+      sum += weight(k);
+    double u = random.uniform() * sum;
+    std::size_t last = 0; // the last radius of nonzero weight: rounding never lands on a zero
+    for (std::size_t k = 0; k < d.radii.size(); ++k) {
+      if (weight(k) > 0.0)
+        last = k;
+      if (u < weight(k))
         return d.radii[k];
-      u -= p[k];
+      u -= weight(k);
     }
-    return d.radii.back();
+    return d.radii[last];
   }
   }
   return d.radius;
@@ -142,9 +141,18 @@ public:
   Grid(const Vec3& lo, const Vec3& hi, double cell, std::size_t expected) : lo_(lo) {
     // At most some 4 cells a sphere (and 2^24 in all), so a grid of tiny cells in a large box
     // does not take the memory: larger cells only list more spheres each.
-    const double volume = (hi - lo).prod();
+    // Each axis has at least one cell, so a thin slab can need more than the volume says:
+    // the cells are enlarged until their count fits.
     const double budget = std::min(4.0 * static_cast<double>(expected) + 64.0, 16777216.0);
-    cell_ = std::max(cell, std::cbrt(volume / budget));
+    cell_ = std::max(cell, std::cbrt((hi - lo).prod() / budget));
+    while (true) {
+      double count = 1.0;
+      for (int a = 0; a < 3; ++a)
+        count *= std::max(1.0, std::ceil((hi[a] - lo[a]) / cell_));
+      if (count <= budget)
+        break;
+      cell_ *= 1.25;
+    }
     for (int a = 0; a < 3; ++a)
       n_[a] = std::max<long>(1, static_cast<long>(std::ceil((hi[a] - lo[a]) / cell_)));
     head_.assign(static_cast<std::size_t>(n_[0] * n_[1] * n_[2]), -1);
@@ -194,13 +202,6 @@ std::vector<ParticleSpec> insert_particles(const InsertSpec& spec,
                                            const std::vector<ParticleSpec>& existing,
                                            const std::vector<PlaneWall>& walls) {
   const InsertRegion& g = spec.region;
-  const double largest = spec.size.largest();
-  const bool fits = g.kind == InsertRegion::Kind::Box
-                        ? ((g.max - g.min).array() > 2.0 * largest).all()
-                        : g.radius > largest && g.length > 2.0 * largest;
-  if (!fits)
-    throw InsertionError(
-        fmt::format("the region is too small for the largest radius, {:.6g} m", largest));
   InsertionRandom random(spec.seed);
   // The radii first, so that the count of a solid fraction does not depend on placement.
   std::vector<double> radii;
@@ -223,25 +224,44 @@ std::vector<ParticleSpec> insert_particles(const InsertSpec& spec,
   }
   // Largest first: a large sphere finds room more easily while the region is empty.
   std::stable_sort(radii.begin(), radii.end(), std::greater<>());
+  if (!radii.empty()) {
+    const double largest = radii.front();
+    const bool fits = g.kind == InsertRegion::Kind::Box
+                          ? ((g.max - g.min).array() > 2.0 * largest).all()
+                          : g.radius > largest && g.length > 2.0 * largest;
+    if (!fits)
+      throw InsertionError(
+          fmt::format("the region is too small for the largest radius drawn, {:.6g} m", largest));
+  }
 
   Vec3 lo, hi;
   bounds(spec.region, lo, hi);
   const double r_new = radii.empty() ? 0.0 : radii.front();
-  double r_max = r_new;
-  // Listed particles that could touch the region, with their radii in the cell size.
-  std::vector<const ParticleSpec*> near;
+  // Listed particles that could touch the region: those no larger than the largest new one in
+  // the grid of the new ones (cells of 2 r_new), larger ones in a grid of their own (cells of
+  // twice the largest of them), so that one large obstacle does not make every cell large.
+  std::vector<const ParticleSpec*> small, large;
+  double r_large = 0.0;
   for (const ParticleSpec& p : existing) {
     const Vec3 pad = Vec3::Constant(p.radius + r_new);
     if ((p.position.array() >= (lo - pad).array()).all() &&
         (p.position.array() <= (hi + pad).array()).all()) {
-      near.push_back(&p);
-      r_max = std::max(r_max, p.radius);
+      if (p.radius <= r_new) {
+        small.push_back(&p);
+      } else {
+        large.push_back(&p);
+        r_large = std::max(r_large, p.radius);
+      }
     }
   }
-  const Vec3 margin = Vec3::Constant(r_max);
-  Grid grid(lo - margin, hi + margin, 2.0 * r_max, radii.size() + near.size());
-  for (const ParticleSpec* p : near)
+  Grid grid(lo - Vec3::Constant(r_new), hi + Vec3::Constant(r_new), 2.0 * r_new,
+            radii.size() + small.size());
+  for (const ParticleSpec* p : small)
     grid.add(p->position, p->radius);
+  Grid obstacles(lo - Vec3::Constant(r_large), hi + Vec3::Constant(r_large), 2.0 * r_large,
+                 large.size());
+  for (const ParticleSpec* p : large)
+    obstacles.add(p->position, p->radius);
 
   std::vector<ParticleSpec> out;
   out.reserve(radii.size());
@@ -252,7 +272,7 @@ std::vector<ParticleSpec> insert_particles(const InsertSpec& spec,
       const Vec3 x = draw_position(spec.region, r, random);
       const bool clear = std::all_of(walls.begin(), walls.end(),
                                      [&](const PlaneWall& w) { return w.signed_distance(x) >= r; });
-      if (!clear || grid.overlaps(x, r))
+      if (!clear || grid.overlaps(x, r) || (!large.empty() && obstacles.overlaps(x, r)))
         continue;
       grid.add(x, r);
       ParticleSpec p;

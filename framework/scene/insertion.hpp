@@ -21,7 +21,7 @@ struct SizeDistribution {
     Constant,  // radius
     Uniform,   // uniform in [min, max]
     Normal,    // normal (mean, std), truncated to [min, max]
-    LogNormal, // ln r normal (ln median, sigma), truncated to [min, max] (0, inf by default)
+    LogNormal, // ln r normal (ln median, sigma), truncated to [min, max]
     List       // radii[k] with fractions[k], by number or by volume
   };
   Kind kind = Kind::Constant;
@@ -31,7 +31,6 @@ struct SizeDistribution {
   double median = 0.0, sigma = 0.0;     // LogNormal
   std::vector<double> radii, fractions; // List: fractions sum to 1
   bool by_volume = false;               // List: fractions of the volume (mass), not the count
-  double largest() const;               // the largest radius a draw can give
   // The probability of each of `radii` by number (List).
   std::vector<double> number_fractions() const;
 };
@@ -47,7 +46,8 @@ struct InsertRegion {
   double volume() const;
 };
 
-// The most particles one block may insert (some 10 GB of particle state).
+// The most particles a scene's blocks may insert in all (some 10 GB of particle state; the
+// reader's SceneLimits may lower it).
 inline constexpr long kMaxInserted = 100000000;
 
 struct InsertSpec {

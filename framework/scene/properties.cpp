@@ -38,7 +38,8 @@ bool scene_has_contacts(const Scene& scene) {
 }
 
 bool scene_has_moving_surfaces(const Scene& scene) {
-  return std::any_of(scene.walls.begin(), scene.walls.end(),
+  return scene.contact.tangential.law != TangentialLaw::None &&
+         std::any_of(scene.walls.begin(), scene.walls.end(),
                      [](const PlaneWall& w) { return w.surface_velocity != Vec3::Zero(); });
 }
 
@@ -149,10 +150,21 @@ double free_slip_speed(const Scene& scene, const ParticleSpec& ps) {
   return std::max((gas.velocity - ps.velocity).norm(),
                   terminal_slip_speed(gas, 2.0 * ps.radius, density, scene.gravity.norm()));
 }
+
+// The fastest wall surface where friction lets it drive particles (a belt): a particle set down
+// on it reaches its speed, on top of what it can reach by falling.
+double belt_speed(const Scene& scene) {
+  if (scene.contact.tangential.law == TangentialLaw::None)
+    return 0.0;
+  double u = 0.0;
+  for (const PlaneWall& w : scene.walls)
+    u = std::max(u, w.surface_velocity.norm());
+  return u;
+}
 } // namespace
 
 double reachable_speed(const Scene& scene, const FallBound& fall, const ParticleSpec& ps) {
-  const double falling = falling_speed(scene, fall, ps);
+  const double falling = falling_speed(scene, fall, ps) + belt_speed(scene);
   if (!scene.gas)
     return falling;
   return std::max(falling, scene.gas->velocity.norm() + free_slip_speed(scene, ps));

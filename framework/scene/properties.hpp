@@ -15,7 +15,8 @@ Particles make_particles(const Scene& scene);
 bool scene_has_pair_contacts(const Scene& scene);
 // Whether any contact at all is possible: walls, or pairs.
 bool scene_has_contacts(const Scene& scene);
-// Whether a wall's surface moves (a conveyor belt): a source of energy, like a gas.
+// Whether a wall's surface moves (a conveyor belt) where friction lets it drive particles: a
+// source of energy, like a gas (frictionless, a surface moving in its plane does nothing).
 bool scene_has_moving_surfaces(const Scene& scene);
 // The search a scene gets: None for a single particle, otherwise what it asks for (event_rk4
 // needs a list with a skin).
@@ -56,7 +57,8 @@ double max_drop(const Scene& scene, const Vec3& x0, double r);
 // gains dropping as far as the walls allow, sqrt(v0^2 + 2 g h), m/s. Where the drop is
 // unbounded no speed bound exists before the run; the initial speed is returned, and the run's
 // own travel check stops a particle that becomes too fast for the step. In a gas, which can
-// also carry a particle along, at least |u| + max_slip_speed without contacts.
+// also carry a particle along, at least |u| + max_slip_speed without contacts. With friction, the
+// fastest moving wall surface's speed is added (a belt drives a particle up to it).
 double reachable_speed(const Scene& scene, const FallBound& fall, const ParticleSpec& particle);
 double reachable_speed(const Scene& scene, const ParticleSpec& particle);
 

@@ -400,6 +400,13 @@ TEST(Insert, BadBlocksAreInputErrorsNamingTheKey) {
       {region + "    count: 5\n    radius: {list: {radii: [0.001, 0.002], fractions: [0.5, 0.4]}}\n"
                 "    material: glass\n",
        "insert[0].radius.list.fractions: must sum to 1, got 0.9"},
+      {region + "    count: 5\n    radius: {normal: {mean: 0.001, std: 0.0001, min: 0.0015, "
+                "max: 0.002}}\n    material: glass\n",
+       "insert[0].radius.normal: [min, max] = [0.0015, 0.002] m holds less than 0.001 of the "
+       "distribution"},
+      {region + "    count: 5\n    radius: {log_normal: {median: 0.001, sigma: 4}}\n"
+                "    material: glass\n",
+       "insert[0].radius.log_normal.sigma: 4 spreads the radii over more than 1e15: at most 3"},
       {region + "    count: 5\n    radius: {gamma: {k: 2}}\n    material: glass\n",
        "insert[0].radius.gamma: unknown key"},
       {"  - region: {sphere: {centre: [0, 0, 0]}}\n    count: 5\n    radius: 0.001\n"

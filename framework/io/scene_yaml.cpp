@@ -606,6 +606,14 @@ SizeDistribution read_size_distribution(const YamlReader& r, const YAML::Node& n
     if (!(d.max > d.min))
       r.fail(k + ".max", fmt::format("must exceed min ({} m)", d.min), b);
   };
+  // A truncation to [min, max] that keeps the share `mass` of its distribution.
+  const auto keeps_enough = [&](double mass, const YAML::Node& b, const std::string& k) {
+    if (!(mass >= kMinTruncatedMass))
+      r.fail(k,
+             fmt::format("[min, max] = [{}, {}] m holds less than {} of the distribution", d.min,
+                         d.max, kMinTruncatedMass),
+             b);
+  };
   if (const YAML::Node u = n["uniform"]) {
     const std::string k = key + ".uniform";
     r.allow_keys(u, k, {"min", "max"});
@@ -621,11 +629,7 @@ SizeDistribution read_size_distribution(const YamlReader& r, const YAML::Node& n
     d.mean = positive(r, r.child(g, k, "mean"), k + ".mean");
     d.std = positive(r, r.child(g, k, "std"), k + ".std");
     bounded(g, k, d.mean - 3.0 * d.std, d.mean + 3.0 * d.std); // +- 3 std by default
-    if (!(normal_mass(d.mean, d.std, d.min, d.max) >= kMinTruncatedMass))
-      r.fail(k,
-             fmt::format("[min, max] = [{}, {}] m holds less than 1e-3 of the distribution", d.min,
-                         d.max),
-             g);
+    keeps_enough(normal_mass(d.mean, d.std, d.min, d.max), g, k);
   } else if (const YAML::Node l = n["log_normal"]) {
     const std::string k = key + ".log_normal";
     r.allow_keys(l, k, {"median", "sigma", "min", "max"});
@@ -638,12 +642,7 @@ SizeDistribution read_size_distribution(const YamlReader& r, const YAML::Node& n
              l["sigma"]);
     // ln r is normal: +- 6 sigma by default (1e-9 of the draws beyond).
     bounded(l, k, d.median * std::exp(-6.0 * d.sigma), d.median * std::exp(6.0 * d.sigma));
-    if (!(normal_mass(std::log(d.median), d.sigma, std::log(d.min), std::log(d.max)) >=
-          kMinTruncatedMass))
-      r.fail(k,
-             fmt::format("[min, max] = [{}, {}] m holds less than 1e-3 of the distribution", d.min,
-                         d.max),
-             l);
+    keeps_enough(normal_mass(std::log(d.median), d.sigma, std::log(d.min), std::log(d.max)), l, k);
   } else {
     const YAML::Node t = n["list"];
     const std::string k = key + ".list";

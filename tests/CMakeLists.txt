@@ -17,6 +17,7 @@ add_executable(vdem_unit_tests
   test_energy.cpp
   test_engine.cpp
   test_event_clamp.cpp
+  test_fixed_particles.cpp
   test_gas.cpp
   test_gravity_and_walls.cpp
   test_harness_helpers.cpp

@@ -34,6 +34,25 @@ struct Particles {
 
   std::size_t size() const { return position.size(); }
   bool rotates() const { return rotating_; }
+  // A fixed particle (held at rest) has inv_mass 0; its mass stays its own, for outputs.
+  bool fixed(std::size_t i) const { return inv_mass[i] == 0.0; }
+  void fix(std::size_t i) {
+    inv_mass[i] = 0.0;
+    any_fixed_ = true;
+  }
+  bool any_fixed() const { return any_fixed_; }
+  // The effective mass of a contact of i and j: m_i m_j / (m_i + m_j), or the free one's mass
+  // against a fixed particle. Only a scene with fixed particles reads inv_mass here (one flag
+  // otherwise): the pair loops of a settling bed were 5 % dearer loading it for every contact.
+  double reduced_mass(std::size_t i, std::size_t j) const {
+    if (any_fixed_) [[unlikely]] {
+      if (fixed(j))
+        return mass[i];
+      if (fixed(i))
+        return mass[j];
+    }
+    return mass[i] * mass[j] / (mass[i] + mass[j]);
+  }
 
   void add(const Vec3& x, const Vec3& v, double r, double density, int material_index, int pid) {
     const double m = density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
@@ -69,6 +88,7 @@ private:
     inv_inertia.push_back(1.0 / (0.4 * mass[i] * radius[i] * radius[i]));
   }
   bool rotating_ = false;
+  bool any_fixed_ = false;
 };
 
 } // namespace vdem

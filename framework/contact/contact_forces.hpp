@@ -431,8 +431,8 @@ private:
     return {p.mass[i], p.radius[i], p.material[i], 0};
   }
   static PairProperties particle_pair(const Particles& p, std::size_t i, std::size_t j) {
-    const double mi = p.mass[i], mj = p.mass[j], ri = p.radius[i], rj = p.radius[j];
-    return {mi * mj / (mi + mj), ri * rj / (ri + rj), p.material[i], p.material[j]};
+    const double ri = p.radius[i], rj = p.radius[j];
+    return {p.reduced_mass(i, j), ri * rj / (ri + rj), p.material[i], p.material[j]};
   }
 
   // A copy of the history of entry k as stored (a contact not yet begun: a new one's).

@@ -378,6 +378,13 @@ void read_walls(const YamlReader& r, const YAML::Node& n, Scene& s) {
   }
 }
 
+// true or false.
+bool flag(const YamlReader& r, const YAML::Node& n, const std::string& key) {
+  if (!n.IsScalar() || (n.Scalar() != "true" && n.Scalar() != "false"))
+    r.fail(key, "must be true or false", n);
+  return n.Scalar() == "true";
+}
+
 // particles: {file: x_y_z_r.txt, material: name, columns: [x, y, z, r, ...]}: one particle a
 // line, for scenes of many particles: its numbers (separated by spaces, tabs or commas) in the
 // order of `columns` (default x y z r: at rest, of `material`); '#' starts a comment. Columns:
@@ -386,8 +393,8 @@ void read_walls(const YamlReader& r, const YAML::Node& n, Scene& s) {
 // (binary, endless) from hanging the reader: 1 GiB is some 15 million lines of 70 characters.
 constexpr std::uintmax_t kMaxParticleFileBytes = std::uintmax_t{1} << 30;
 constexpr std::size_t kMaxParticleLineLength = 1024;
-constexpr std::array<const char*, 11> kParticleColumns = {"x",  "y",  "z",  "r",  "vx",      "vy",
-                                                          "vz", "wx", "wy", "wz", "material"};
+constexpr std::array<const char*, 12> kParticleColumns = {
+    "x", "y", "z", "r", "vx", "vy", "vz", "wx", "wy", "wz", "material", "fixed"};
 void read_particle_file(const YamlReader& r, const YAML::Node& n, Scene& s) {
   r.allow_keys(n, "particles", {"file", "material", "columns"});
   const std::string rel = r.text(r.child(n, "particles", "file"), "particles.file");
@@ -495,7 +502,7 @@ void read_particle_file(const YamlReader& r, const YAML::Node& n, Scene& s) {
       expected();
     ParticleSpec p;
     p.material = material;
-    std::array<double, 10> v{}; // x y z r vx vy vz wx wy wz
+    std::array<double, 12> v{}; // x y z r vx vy vz wx wy wz (material) fixed
     for (std::size_t i = 0; i < columns.size(); ++i) {
       if (columns[i] == 10) {
         p.material = material_named(std::string(words[i]));
@@ -522,6 +529,11 @@ void read_particle_file(const YamlReader& r, const YAML::Node& n, Scene& s) {
     p.angular_velocity = Vec3(v[7], v[8], v[9]);
     if (!(p.radius > 0.0))
       expected();
+    if (v[11] != 0.0 && v[11] != 1.0)
+      bad_line(fmt::format("fixed must be 0 or 1, got {}", v[11]));
+    p.fixed = v[11] == 1.0;
+    if (p.fixed && (p.velocity != Vec3::Zero() || p.angular_velocity != Vec3::Zero()))
+      bad_line("a fixed particle is held at rest: its velocity and spin must be 0");
     if (p.angular_velocity != Vec3::Zero() && s.contact.tangential.law == TangentialLaw::None)
       bad_line("a spin, but no contact law here exerts torques (contact.tangential): it would "
                "never act or change");
@@ -542,7 +554,8 @@ void read_particles(const YamlReader& r, const YAML::Node& n, Scene& s) {
     r.fail("particles", "must be a non-empty list of {position, radius, material}", n);
   for (std::size_t i = 0; i < n.size(); ++i) {
     const std::string key = fmt::format("particles[{}]", i);
-    r.allow_keys(n[i], key, {"position", "velocity", "angular_velocity", "radius", "material"});
+    r.allow_keys(n[i], key,
+                 {"position", "velocity", "angular_velocity", "radius", "material", "fixed"});
     ParticleSpec p;
     p.position = r.vector3(r.child(n[i], key, "position"), key + ".position");
     if (n[i]["velocity"])
@@ -564,6 +577,11 @@ void read_particles(const YamlReader& r, const YAML::Node& n, Scene& s) {
         p.material = static_cast<int>(m);
     if (p.material < 0)
       r.fail(key + ".material", fmt::format("unknown material '{}'", shown(name)), mat);
+    if (const YAML::Node f = n[i]["fixed"]) {
+      p.fixed = flag(r, f, key + ".fixed");
+      if (p.fixed && (p.velocity != Vec3::Zero() || p.angular_velocity != Vec3::Zero()))
+        r.fail(key + ".fixed", "a fixed particle is held at rest: drop its velocity and spin", f);
+    }
     s.particles.push_back(p);
   }
 }
@@ -718,7 +736,7 @@ void read_insert(const YamlReader& r, const YAML::Node& n, Scene& s, const Scene
     const YAML::Node b = n[i];
     r.allow_keys(b, key,
                  {"region", "count", "solid_fraction", "radius", "material", "velocity", "seed",
-                  "attempts"});
+                  "attempts", "fixed"});
     InsertSpec spec;
     spec.region = read_region(r, r.child(b, key, "region"), key + ".region");
     if (b["count"].IsDefined() == b["solid_fraction"].IsDefined())
@@ -747,6 +765,11 @@ void read_insert(const YamlReader& r, const YAML::Node& n, Scene& s, const Scene
     spec.material = material_index(r, s, r.child(b, key, "material"), key + ".material");
     if (b["velocity"])
       spec.velocity = r.vector3(b["velocity"], key + ".velocity");
+    if (const YAML::Node f = b["fixed"]) {
+      spec.fixed = flag(r, f, key + ".fixed");
+      if (spec.fixed && spec.velocity != Vec3::Zero())
+        r.fail(key + ".fixed", "fixed particles are held at rest: drop the velocity", f);
+    }
     if (const YAML::Node v = b["seed"]) {
       const long seed = r.integer(v, key + ".seed");
       if (seed < 0)
@@ -911,10 +934,11 @@ void fill_fingerprint(const YAML::Node& root, Scene& s) {
   }
   std::uint64_t h = fnv1a("particles");
   for (const ParticleSpec& p : s.particles)
-    h = fnv1a(fmt::format("{:a},{:a},{:a};{:a},{:a},{:a};{:a};{};{:a},{:a},{:a}\n", p.position.x(),
-                          p.position.y(), p.position.z(), p.velocity.x(), p.velocity.y(),
-                          p.velocity.z(), p.radius, p.material, p.angular_velocity.x(),
-                          p.angular_velocity.y(), p.angular_velocity.z()),
+    h = fnv1a(fmt::format("{:a},{:a},{:a};{:a},{:a},{:a};{:a};{};{:a},{:a},{:a}{}\n",
+                          p.position.x(), p.position.y(), p.position.z(), p.velocity.x(),
+                          p.velocity.y(), p.velocity.z(), p.radius, p.material,
+                          p.angular_velocity.x(), p.angular_velocity.y(), p.angular_velocity.z(),
+                          p.fixed ? ";fixed" : ""),
               h);
   s.fingerprint.emplace_back("particles", h);
   std::sort(s.fingerprint.begin(), s.fingerprint.end());

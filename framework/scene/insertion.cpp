@@ -280,6 +280,7 @@ std::vector<ParticleSpec> insert_particles(const InsertSpec& spec,
       p.velocity = spec.velocity;
       p.radius = r;
       p.material = spec.material;
+      p.fixed = spec.fixed;
       out.push_back(p);
       placed = true;
     }

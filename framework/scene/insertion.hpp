@@ -57,6 +57,7 @@ struct InsertSpec {
   SizeDistribution size;
   int material = 0;
   Vec3 velocity = Vec3::Zero();
+  bool fixed = false; // the particles held at rest (ParticleSpec::fixed)
   std::uint64_t seed = 0;
   long attempts = 1000;          // tries to place one particle before giving up
   long max_count = kMaxInserted; // the most particles a solid fraction may take

@@ -23,9 +23,12 @@ namespace vdem {
 Particles make_particles(const Scene& scene) {
   Particles p;
   int next_id = 0;
-  for (const ParticleSpec& s : scene.particles)
+  for (const ParticleSpec& s : scene.particles) {
     p.add(s.position, s.velocity, s.radius, scene.materials.at(s.material).density, s.material,
           next_id++);
+    if (s.fixed)
+      p.fix(p.size() - 1);
+  }
   return p;
 }
 
@@ -206,7 +209,7 @@ std::vector<LimitingContact> limiting_contacts(const Scene& scene) {
       const std::size_t i = lightest[a], j = lightest[b];
       if (i == p.size() || j == p.size())
         continue; // a material no particle has
-      const double m = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
+      const double m = p.reduced_mass(i, j);
       const double r = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
       out.push_back({{m, r, p.material[i], p.material[j]}, 2.0 * fastest, false, pairs});
     }

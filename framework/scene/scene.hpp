@@ -108,6 +108,9 @@ struct ParticleSpec {
   double radius = 0.0;
   int material = 0;
   Vec3 angular_velocity = Vec3::Zero(); // rad/s; only a model with torques lets it act
+  // Held where it is, at rest (a rough wall made of spheres): it takes part in contacts as a
+  // body of infinite mass and never moves (Particles: inv_mass 0; Engine: no acceleration).
+  bool fixed = false;
 };
 
 struct TimeStepSpec {

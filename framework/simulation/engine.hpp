@@ -87,6 +87,8 @@ public:
     for (std::size_t i = 0; i < p_.size(); ++i) {
       const double v_max = limits_.max_travel_per_step * p_.radius[i] / dt_;
       max_speed2_.push_back(v_max * v_max);
+      if (p_.fixed(i))
+        fixed_.push_back(i);
     }
     if (gas_ && forces_->energy_accounting())
       throw std::invalid_argument("energy accounting does not include a gas's work");
@@ -103,7 +105,8 @@ public:
     const long last = steps_to_reach(t0_, t_end, dt_);
     // A scene without pair contacts with a staged integrator takes each step particle by
     // particle (fused_step); decided once per run.
-    const bool fused = Integrator::staged && forces_->per_particle() && !p_.rotates() && !energy_;
+    const bool fused = Integrator::staged && forces_->per_particle() && !p_.rotates() && !energy_ &&
+                       fixed_.empty();
     while (steps_ < last) {
       advance(fused);
       if (!observer(static_cast<const Engine&>(*this)))
@@ -219,6 +222,17 @@ private:
     forces_->evaluate(p_);
     if (gas_)
       gas_->add_to(p_, threads_);
+    // Fixed particles feel their contacts' forces (the contact network reports them) but do not
+    // move: every scheme then keeps their velocity zero and their position.
+    if (!fixed_.empty()) [[unlikely]]
+      hold_fixed();
+  }
+  [[gnu::noinline]] void hold_fixed() {
+    for (const std::size_t i : fixed_) {
+      p_.acceleration[i].setZero();
+      if (p_.rotates())
+        p_.angular_acceleration[i].setZero();
+    }
   }
 
   // The balance starts at the state of the last evaluation (the initial one): its stored energy
@@ -421,8 +435,9 @@ private:
   std::vector<double> max_speed2_; // (max_travel_per_step r / dt)^2 per particle, (m/s)^2
   // Energy accounting (energy()): off unless the force field keeps the contacts' energies.
   bool energy_ = false;
-  EnergyBalance ledger_; // the power parts integrated so far, the initial energy
-  EnergyBalance start_;  // the mechanical energy where the balance began
+  EnergyBalance ledger_;           // the power parts integrated so far, the initial energy
+  std::vector<std::size_t> fixed_; // the fixed particles' slots (Particles::fixed)
+  EnergyBalance start_;            // the mechanical energy where the balance began
   ContactEnergy previous_, before_previous_; // the contacts' powers one and two evaluations back
   double tangential_at_start_ = 0.0, rolling_at_start_ = 0.0; // the history springs' energies
   double rolling_fed_ = 0.0; // J, the power fed to the rolling springs, integrated

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -177,6 +178,41 @@ TEST(FixedParticles, TheSceneKeysRefuseAMovingFixedParticle) {
   EXPECT_NE(error("{position: [0, 0, 0], radius: 0.01, material: glass, fixed: yes}")
                 .find("particles[0].fixed: must be true or false"),
             std::string::npos);
+}
+
+// Two fixed spheres that overlap (a rough wall built of interpenetrating spheres) form no contact:
+// neither can move, so the scene starts without allow_initial_overlap, no search lists the pair,
+// and a free sphere dropped onto them feels both, with an effective mass of its own mass.
+TEST(FixedParticles, OverlappingFixedSpheresFormNoContact) {
+  for (const char* search : {"all_pairs", "cell_list", "verlet_list"}) {
+    const Scene s = parse_scene(
+        fmt::format(kBounce,
+                    "particles: [{position: [-0.006, 0, 0], radius: 0.01, material: glass, fixed: "
+                    "true}, {position: [0.006, 0, 0], radius: 0.01, material: glass, fixed: "
+                    "true}, {position: [0, 0, 0.03], radius: 0.005, material: glass}]\n"
+                    "neighbor_search: {method: " +
+                        std::string(search) + "}",
+                    "velocity_verlet"),
+        "overlap.yaml");
+    Simulation sim = compose(s);
+    std::visit(
+        [&](auto& e) {
+          const HalfList& list = e.forces().search()->pairs();
+          EXPECT_EQ(list.offsets[1] - list.offsets[0], 0u) << search << ": fixed pair listed";
+          double lowest = 1.0;
+          e.run(0.2, [&](const auto& en) {
+            lowest = std::min(lowest, en.particles().position[2].z());
+            return true;
+          });
+          // The free sphere bounces off the pair's saddle, x = 0: its top contact height is
+          // sqrt((0.015)^2 - 0.006^2) = 13.7 mm, less a small overlap.
+          const double rest = std::sqrt(0.015 * 0.015 - 0.006 * 0.006);
+          EXPECT_GT(lowest, rest - 2e-4) << search;
+          EXPECT_LT(lowest, rest) << search;
+          EXPECT_EQ(e.particles().position[0], s.particles[0].position) << search;
+        },
+        sim);
+  }
 }
 
 // The other two ways to give fixed particles: a particle file's `fixed` column (0 or 1) and an

@@ -13,6 +13,13 @@ namespace vdem {
 
 using Vec3 = Eigen::Vector3d;
 
+// v = 0 in the loops that run per particle or per contact. Eigen 3.4.0 assigns a constant
+// (setZero, = Vec3::Zero()) through std::fill_n, which GCC 12 left out of line once the contact
+// loops' translation unit grew: a call per particle, 11 % of a settling bed's instructions.
+[[gnu::always_inline]] inline void set_zero(Vec3& v) {
+  v = Vec3(0.0, 0.0, 0.0);
+}
+
 struct Particles {
   std::vector<Vec3> position;     // m
   std::vector<Vec3> velocity;     // m/s
@@ -41,17 +48,15 @@ struct Particles {
     any_fixed_ = true;
   }
   bool any_fixed() const { return any_fixed_; }
-  // The effective mass of a contact of i and j: m_i m_j / (m_i + m_j), or the free one's mass
-  // against a fixed particle. Only a scene with fixed particles reads inv_mass here (one flag
-  // otherwise): the pair loops of a settling bed were 5 % dearer loading it for every contact.
+  // The effective mass of a contact of i and j, 1 / (1/m_i + 1/m_j): m_i m_j / (m_i + m_j), or
+  // the free one's mass against a fixed particle, with no test. Two fixed particles never form
+  // a contact (the neighbour lists leave such pairs out), so the sum is never zero.
   double reduced_mass(std::size_t i, std::size_t j) const {
-    if (any_fixed_) [[unlikely]] {
-      if (fixed(j))
-        return mass[i];
-      if (fixed(i))
-        return mass[j];
-    }
-    return mass[i] * mass[j] / (mass[i] + mass[j]);
+    return 1.0 / (inv_mass[i] + inv_mass[j]);
+  }
+  // Whether pair (i, j) can form a contact: not if both are fixed (neither can move).
+  bool may_touch(std::size_t i, std::size_t j) const {
+    return !any_fixed_ || !(fixed(i) && fixed(j));
   }
 
   void add(const Vec3& x, const Vec3& v, double r, double density, int material_index, int pid) {

@@ -156,7 +156,7 @@ public:
   [[gnu::always_inline]] Vec3 particle_acceleration(Particles& p, std::size_t i, const Vec3& x,
                                                     double& deepest) {
     if ((x - measured_at_[i]).squaredNorm() < clearance2_[i]) [[likely]] {
-      p.force[i].setZero();
+      set_zero(p.force[i]);
       p.contacts[i] = 0;
       return gravity_;
     }
@@ -256,10 +256,10 @@ public:
     const bool rot = rotating(p);
     if (search_) {
       for_each_index(n, threads_, [&](std::size_t i) {
-        p.force[i].setZero();
+        set_zero(p.force[i]);
         p.contacts[i] = 0;
         if (rot)
-          p.torque[i].setZero();
+          set_zero(p.torque[i]);
       });
       if (!frozen_)
         refresh_lists(p);
@@ -275,10 +275,10 @@ public:
       if constexpr (kE)
         begin_particle_pass(p); // sizes the wall history
       for (std::size_t i = 0; i < n; ++i) {
-        p.force[i].setZero();
+        set_zero(p.force[i]);
         p.contacts[i] = 0;
         if (rot)
-          p.torque[i].setZero();
+          set_zero(p.torque[i]);
         for (std::size_t w = 0; w < planes_.size(); ++w)
           wall_contact<kE>(p, i, w, i * planes_.size() + w, t);
         p.acceleration[i] = p.force[i] * p.inv_mass[i] + gravity_;
@@ -581,9 +581,9 @@ private:
   requires kOn ContactResult frozen_result(const Model& model, const ContactGeometry& g,
                                            std::uint8_t code, std::size_t slot) {
     if (code == kClamped) { // no normal force, so no friction: the history rests
-      frozen_xi_rate_[slot].setZero();
+      set_zero(frozen_xi_rate_[slot]);
       if constexpr (kRolls)
-        frozen_xi_rate_[slots_ + slot].setZero();
+        set_zero(frozen_xi_rate_[slots_ + slot]);
       return {};
     }
     const FrozenTangential f{frozen_xi_[slot], frozen_u_[slot], frozen_slides_[slot] != 0};

@@ -73,7 +73,7 @@ void build_half_list(const Particles& p, double skin, CellGrid& grid, HalfList& 
     const Vec3& xi = p.position[i];
     const double ri = p.radius[i];
     grid.for_each_near(xi, [&](std::uint32_t j) {
-      if (j <= i)
+      if (j <= i || !p.may_touch(i, j))
         return;
       const double reach = ri + p.radius[j] + skin;
       if ((xi - p.position[j]).squaredNorm() < reach * reach)
@@ -91,6 +91,8 @@ void build_half_list_all_pairs(const Particles& p, double skin, HalfList& list) 
   list.neighbors.clear();
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 1; j < n; ++j) {
+      if (!p.may_touch(i, j))
+        continue;
       const double reach = p.radius[i] + p.radius[j] + skin;
       if ((p.position[i] - p.position[j]).squaredNorm() < reach * reach)
         list.neighbors.push_back(static_cast<std::uint32_t>(j));

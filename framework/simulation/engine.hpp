@@ -229,9 +229,9 @@ private:
   }
   [[gnu::noinline]] void hold_fixed() {
     for (const std::size_t i : fixed_) {
-      p_.acceleration[i].setZero();
+      set_zero(p_.acceleration[i]);
       if (p_.rotates())
-        p_.angular_acceleration[i].setZero();
+        set_zero(p_.angular_acceleration[i]);
     }
   }
 

@@ -18,6 +18,7 @@ add_executable(vdem_unit_tests
   test_engine.cpp
   test_event_clamp.cpp
   test_fixed_particles.cpp
+  test_periodic.cpp
   test_gas.cpp
   test_gravity_and_walls.cpp
   test_harness_helpers.cpp
@@ -311,6 +312,15 @@ add_test(NAME scenes.insert_bed
           -DEXPECT_CODE=0 "-DEXPECT_STDOUT=and 2635 more particles.*11 VTK frames"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
 set_tests_properties(scenes.insert_bed PROPERTIES LABELS unit TIMEOUT 300)
+
+# The example scene of periodic boundaries: a chute periodic along x and y, 400 spheres inserted
+# without overlap through the faces, run for 0.1 s (doc/physics.md section 19).
+add_test(NAME scenes.periodic_chute
+  COMMAND ${CMAKE_COMMAND}
+          "-DCOMMAND=$<TARGET_FILE:vdem>;run;--quiet;${PROJECT_SOURCE_DIR}/data/scenes/periodic_chute.yaml;--output-dir;${CMAKE_CURRENT_BINARY_DIR}/periodic_chute"
+          -DEXPECT_CODE=0 "-DEXPECT_STDOUT=and 390 more particles.*11 VTK frames"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
+set_tests_properties(scenes.periodic_chute PROPERTIES LABELS unit TIMEOUT 300)
 
 # The fuzzers' dictionary lists the scene keys io/scene_yaml.cpp allows, regenerated from it
 # (tools/fuzz/make_dict.py): a key added to the loader and not to fuzz/scene.dict fails here.

@@ -4,6 +4,7 @@
 // whatever must follow a particle (contact history, output rows) is keyed by its id.
 #include <Eigen/Core>
 #include <Eigen/Geometry> // cross products, for rotation
+#include <array>
 
 #include <cstddef>
 #include <numbers>
@@ -31,6 +32,9 @@ struct Particles {
   std::vector<int> material;      // index into Scene::materials
   std::vector<int> id;            // stable label
   std::vector<int> contacts;      // number of contacts at the last force evaluation
+  // With periodic boundaries, the box lengths each particle has been wrapped by along x, y, z
+  // (neighbor/periodic_box.hpp): its unwrapped position is x + image L. Empty otherwise.
+  std::vector<std::array<int, 3>> image;
 
   // Rotation, carried only by scenes whose contact model exerts torques (empty otherwise). A
   // sphere's orientation never enters its contacts, so only the angular velocity is integrated.

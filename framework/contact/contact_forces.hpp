@@ -168,6 +168,25 @@ public:
   double deepest_wall_overlap_ratio() const { return deepest_wall_overlap_ratio_; }
   const std::vector<PlaneWall>& walls() const { return walls_; }
   const Vec3& gravity() const { return gravity_; }
+
+  // Periodic boundaries (neighbor/periodic_box.hpp): pairs meet through the box's faces. The
+  // particles are wrapped back into the box only where the pair list is rebuilt anyway, since
+  // its image shifts hold for the positions they were found at: in the evaluation that
+  // rebuilds it, or (a scene without pair contacts) after every step (Engine).
+  void set_periodic(const PeriodicBox& box) {
+    box_ = box;
+    if (search_)
+      search_->set_periodic(box);
+  }
+  const PeriodicBox& periodic() const { return box_; }
+  [[gnu::noinline]] bool wrap_periodic(Particles& p) const {
+    if (p.image.size() != p.size())
+      p.image.assign(p.size(), {0, 0, 0});
+    bool moved = false;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      moved = box_.wrap(p.position[i], p.image[i]) || moved;
+    return moved;
+  }
   const NeighborSearch* search() const { return search_.get(); }
   int threads() const { return threads_; }
 
@@ -209,6 +228,7 @@ protected:
   double max_abs_offset_ = 0.0;
   Vec3 gravity_;
   std::unique_ptr<NeighborSearch> search_; // null: no pair contacts
+  PeriodicBox box_;                        // no periodic axis unless set_periodic
   int threads_;
   std::vector<Vec3> measured_at_;  // particle_acceleration: where each clearance was measured
   std::vector<double> clearance2_; // and its square, m^2 (negative: measure at the next step)
@@ -261,8 +281,11 @@ public:
         if (rot)
           set_zero(p.torque[i]);
       });
-      if (!frozen_)
+      if (!frozen_) {
+        if (box_.any()) [[unlikely]]
+          wrap_before_rebuild(p);
         refresh_lists(p);
+      }
       for (std::size_t k = 0; k < wall_candidates_.size(); ++k)
         wall_contact<kE>(p, wall_candidates_[k].particle, wall_candidates_[k].wall, k, t);
       pair_contacts<kE>(p, t);
@@ -336,11 +359,11 @@ public:
     if (search_) {
       HalfList list;
       CellGrid grid;
-      build_half_list(p, 0.0, grid, list);
+      build_half_list(p, 0.0, grid, list, box_);
       for (std::size_t i = 0; i < p.size(); ++i)
         for (std::uint32_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
           const std::uint32_t j = list.neighbors[k];
-          const double d = p.radius[i] + p.radius[j] - (p.position[i] - p.position[j]).norm();
+          const double d = p.radius[i] + p.radius[j] - separation(p, i, j).norm();
           if (d > 0.0)
             e += pair_model_.normal.stored_energy(d, particle_pair(p, i, j));
         }
@@ -367,7 +390,7 @@ public:
       for (std::size_t i = 0; i + 1 < list.offsets.size(); ++i)
         for (std::uint32_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
           const std::uint32_t j = list.neighbors[k];
-          const Vec3 d = p.position[i] - p.position[j];
+          const Vec3 d = separation(p, i, j);
           const double reach = p.radius[i] + p.radius[j];
           const double dist2 = d.squaredNorm();
           if (dist2 >= reach * reach) // the loop's own test of a touching pair
@@ -429,6 +452,19 @@ private:
   }
   static PairProperties wall_pair(const Particles& p, std::size_t i) {
     return {p.mass[i], p.radius[i], p.material[i], 0};
+  }
+  // Where the list is about to be rebuilt: the particles back into the box first (an
+  // event-locating scheme's frozen stages rebuild without this, from positions as they are).
+  [[gnu::noinline]] void wrap_before_rebuild(Particles& p) {
+    if (search_->due(p, threads_) && wrap_periodic(p))
+      search_->invalidate(); // rebuilt at the wrapped positions without testing again
+  }
+  // x_i - x_j between the nearest images: for the loops outside the step (reports, event
+  // tests), which have no list entry at hand. For a pair within reach the nearest image is the
+  // one whose shift the list holds, so this equals the step's x_i - x_j - shift to the bit.
+  Vec3 separation(const Particles& p, std::size_t i, std::size_t j) const {
+    const Vec3 d = p.position[i] - p.position[j];
+    return box_.any() ? Vec3(d - box_.image_shift(d)) : d;
   }
   static PairProperties particle_pair(const Particles& p, std::size_t i, std::size_t j) {
     const double ri = p.radius[i], rj = p.radius[j];
@@ -643,7 +679,9 @@ private:
       return g;
     }
     const std::size_t j = jw;
-    const Vec3 d = xi - (p.position[j] + tau * p.velocity[j]);
+    Vec3 d = xi - (p.position[j] + tau * p.velocity[j]);
+    if (box_.any()) [[unlikely]]
+      d -= box_.image_shift(d);
     const double dist = d.norm();
     g.normal = dist > 0.0 ? Vec3(d / dist) : Vec3::UnitZ();
     g.overlap = acting_overlap(p.radius[i] + p.radius[j] - dist);
@@ -1057,7 +1095,7 @@ private:
       for (std::size_t i = 0; i + 1 < list.offsets.size(); ++i)
         for (std::uint32_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
           const std::uint32_t j = list.neighbors[k];
-          const Vec3 d = p.position[i] - p.position[j];
+          const Vec3 d = separation(p, i, j);
           const double reach = p.radius[i] + p.radius[j];
           if (!(d.squaredNorm() < reach * reach)) {
             pairs[k] = kApart;
@@ -1115,7 +1153,9 @@ private:
     Vec3 f, t;
   };
   // Inlined: a call per row costs as much as a short row's work.
-  template <bool kE>
+  // kP: periodic boundaries, each pair's image shift subtracted (a loop of its own, so that a
+  // scene without them loads no shift).
+  template <bool kE, bool kP>
   [[gnu::always_inline]] void pair_row(Particles& p, std::size_t i, const HalfList& list,
                                        std::size_t direct_end, std::vector<Ghost>* ghosts,
                                        ContactEnergy* tally) {
@@ -1124,7 +1164,9 @@ private:
     const bool rot = rotating(p);
     for (std::uint32_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
       const std::uint32_t j = list.neighbors[k];
-      const Vec3 d = xi - p.position[j];
+      Vec3 d = xi - p.position[j];
+      if constexpr (kP)
+        d -= list.shift[k];
       const double reach = ri + p.radius[j];
       const double dist2 = d.squaredNorm();
       if (frozen_ ? !pair_active_[k] : dist2 >= reach * reach) {
@@ -1155,6 +1197,12 @@ private:
   }
 
   template <bool kE> void pair_contacts(Particles& p, ContactEnergy* tally) {
+    if (box_.any()) [[unlikely]]
+      pair_loop<kE, true>(p, tally);
+    else
+      pair_loop<kE, false>(p, tally);
+  }
+  template <bool kE, bool kP> void pair_loop(Particles& p, ContactEnergy* tally) {
     const HalfList& list = search_->pairs();
     const std::size_t n = p.size();
 #ifdef _OPENMP
@@ -1175,7 +1223,7 @@ private:
         g.clear();
         ContactEnergy* const mine = kE ? &thread_tallies_[t] : nullptr;
         for (std::size_t i = begin; i < end; ++i)
-          pair_row<kE>(p, i, list, end, &g, mine);
+          pair_row<kE, kP>(p, i, list, end, &g, mine);
       }
       if constexpr (kE)
         for (const ContactEnergy& e : thread_tallies_) {
@@ -1199,7 +1247,7 @@ private:
     }
 #endif
     for (std::size_t i = 0; i < n; ++i)
-      pair_row<kE>(p, i, list, n, &unused_ghosts_, tally); // j < n always: none is queued
+      pair_row<kE, kP>(p, i, list, n, &unused_ghosts_, tally); // j < n always: none is queued
   }
 
   Model pair_model_;

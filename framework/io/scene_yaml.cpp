@@ -332,6 +332,28 @@ void read_neighbor_search(const YamlReader& r, const YAML::Node& n, Scene& s) {
     s.neighbor_search.skin = positive(r, n["skin"], "neighbor_search.skin");
 }
 
+// periodic: {x: [lo, hi], z: [lo, hi]}: the axes that are periodic, each with its interval.
+void read_periodic(const YamlReader& r, const YAML::Node& n, Scene& s) {
+  r.allow_keys(n, "periodic", {"x", "y", "z"});
+  if (n.size() == 0)
+    r.fail("periodic", "must name at least one of x, y, z with its [lo, hi]", n);
+  const char* const names[3] = {"x", "y", "z"};
+  for (int a = 0; a < 3; ++a) {
+    const YAML::Node b = n[names[a]];
+    if (!b)
+      continue;
+    const std::string key = std::string("periodic.") + names[a];
+    if (!b.IsSequence() || b.size() != 2)
+      r.fail(key, "must be [lo, hi], the box's interval along this axis, m", b);
+    const double lo = r.number(b[0], key + "[0]"), hi = r.number(b[1], key + "[1]");
+    if (!std::isfinite(lo) || !std::isfinite(hi) || !(hi > lo) || !std::isfinite(hi - lo))
+      r.fail(key, fmt::format("must be [lo, hi] with finite lo < hi, got [{}, {}]", lo, hi), b);
+    s.periodic.periodic[static_cast<std::size_t>(a)] = true;
+    s.periodic.lo[a] = lo;
+    s.periodic.hi[a] = hi;
+  }
+}
+
 void read_walls(const YamlReader& r, const YAML::Node& n, Scene& s) {
   if (!n.IsSequence())
     r.fail("walls", "must be a list of {box: ...} or {plane: ...}", n);
@@ -783,7 +805,7 @@ void read_insert(const YamlReader& r, const YAML::Node& n, Scene& s, const Scene
       spec.attempts = v;
     }
     try {
-      std::vector<ParticleSpec> placed = insert_particles(spec, s.particles, s.walls);
+      std::vector<ParticleSpec> placed = insert_particles(spec, s.particles, s.walls, s.periodic);
       inserted += static_cast<long>(placed.size());
       s.particles.insert(s.particles.end(), placed.begin(), placed.end());
     } catch (const InsertionError& e) {
@@ -949,7 +971,7 @@ Scene read_scene(const YamlReader& r, const YAML::Node& root, const SceneLimits&
                {"gravity", "materials", "contact", "walls", "particles", "insert", "gas",
                 "integrator", "time_step", "end_time", "outputs", "checkpoint", "neighbor_search",
                 "threads", "allow_initial_overlap", "allow_initial_wall_overlap", "stability_check",
-                "energy"});
+                "energy", "periodic"});
   Scene s;
   s.source = r.file();
   if (root["gravity"])
@@ -958,6 +980,8 @@ Scene read_scene(const YamlReader& r, const YAML::Node& root, const SceneLimits&
   read_contact(r, r.child(root, "", "contact"), s);
   if (root["walls"])
     read_walls(r, root["walls"], s);
+  if (root["periodic"])
+    read_periodic(r, root["periodic"], s);
   if (root["particles"] || !root["insert"])
     read_particles(r, r.child(root, "", "particles"), s);
   if (root["insert"])
@@ -1024,6 +1048,38 @@ Scene read_scene(const YamlReader& r, const YAML::Node& root, const SceneLimits&
   return s;
 }
 
+// Periodic axes: no wall may cross one (a plane whose normal has a part along a periodic axis
+// would cut the box), and each pair must meet one image only: the box longer than twice the
+// longest reach of a listed pair, 2 (2 r_max + skin), so that no particle is ever within reach of
+// two images of another, and the neighbour lists' image shifts hold between rebuilds.
+void check_periodic(const Scene& s) {
+  if (!s.periodic.any())
+    return;
+  const YamlReader r(s.source);
+  const char* const names[3] = {"x", "y", "z"};
+  double r_max = 0.0;
+  for (const ParticleSpec& p : s.particles)
+    r_max = std::max(r_max, p.radius);
+  const double skin = scene_has_pair_contacts(s) ? resolve_skin(s) : 0.0;
+  for (int a = 0; a < 3; ++a) {
+    if (!s.periodic.periodic[static_cast<std::size_t>(a)])
+      continue;
+    const std::string key = std::string("periodic.") + names[a];
+    for (const PlaneWall& w : s.walls)
+      if (std::abs(w.normal[a]) > 1e-12)
+        r.fail(key, fmt::format("wall '{}' has a normal with a component {:.6g} along {}: a "
+                                "plane across a periodic axis would cut the box; make the wall "
+                                "parallel to {} or the axis not periodic",
+                                shown(w.name), w.normal[a], names[a], names[a]));
+    const double need = 2.0 * (2.0 * r_max + skin), length = s.periodic.length(a);
+    if (!(length > need))
+      r.fail(key, fmt::format("the box is {:.6g} m long along {}, and must be longer than 2 (2 "
+                              "r_max + skin) = {:.6g} m (r_max {:.6g} m, skin {:.6g} m), so "
+                              "that a particle meets one image of another only",
+                              length, names[a], need, r_max, skin));
+  }
+}
+
 } // namespace
 
 void validate_scene(const Scene& s) {
@@ -1048,6 +1104,7 @@ void validate_scene(const Scene& s) {
                            "at one point",
                            std::min(order[k], order[k - 1])));
   }
+  check_periodic(s);
   check_initial_overlaps(s);
   if (s.gas) {
     if (!(s.gas->density > 0.0 && std::isfinite(s.gas->density)))

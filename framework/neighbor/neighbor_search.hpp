@@ -8,8 +8,11 @@
 //                is ever missed (two particles close by at most one skin between builds).
 #include "base/parallel.hpp"
 #include "base/particles.hpp"
+#include "neighbor/periodic_box.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -19,32 +22,41 @@
 namespace vdem {
 
 // Candidate pairs (i, j > i): the j of row i are neighbors[offsets[i] .. offsets[i+1]).
+// With periodic boundaries, shift[k] is pair k's image shift: x_i - x_j - shift[k] joins the
+// nearest images (empty without periodic boundaries).
 struct HalfList {
   std::vector<std::uint32_t> offsets; // size n + 1
   std::vector<std::uint32_t> neighbors;
+  std::vector<Vec3> shift;
   std::size_t pair_count() const { return neighbors.size(); }
 };
 
-// Particles binned into cubic cells (counting sort); the grid spans the particles' bounding box.
+// Particles binned into cells (counting sort); the grid spans the particles' bounding box, and
+// along a periodic axis the box, its cells wrapping round.
 class CellGrid {
 public:
-  void build(const Particles& p, double cell_size);
-  // Calls f(j) for every particle j in the 27 cells around position x.
+  void build(const Particles& p, double cell_size, const PeriodicBox& box = {});
+  // Calls f(j) for every particle j in the 27 cells around position x (fewer, each once, where a
+  // periodic axis has fewer than three cells).
   template <class F> void for_each_near(const Vec3& x, F&& f) const;
 
 private:
   Vec3 origin_ = Vec3::Zero();
-  double inv_size_ = 1.0;
+  Vec3 inv_size_ = Vec3::Ones();
+  std::array<bool, 3> wraps_{false, false, false};
   int dims_[3] = {1, 1, 1};
   std::vector<std::uint32_t> cell_start_; // size cells + 1
   std::vector<std::uint32_t> members_;
   int coord(double x, int axis) const;
 };
 
-// The list of pairs closer than r_i + r_j + skin, built with a cell grid.
-void build_half_list(const Particles& p, double skin, CellGrid& grid, HalfList& list);
+// The list of pairs closer than r_i + r_j + skin (their nearest images, with the box's periodic
+// axes), built with a cell grid.
+void build_half_list(const Particles& p, double skin, CellGrid& grid, HalfList& list,
+                     const PeriodicBox& box = {});
 // The same by testing every pair: for tiny N, and as the reference the others are tested against.
-void build_half_list_all_pairs(const Particles& p, double skin, HalfList& list);
+void build_half_list_all_pairs(const Particles& p, double skin, HalfList& list,
+                               const PeriodicBox& box = {});
 
 enum class NeighborMethod { None, AllPairs, CellList, VerletList };
 
@@ -80,9 +92,18 @@ public:
   long builds() const { return builds_; }
   // The next update rebuilds, whatever the particles moved (after a restored state).
   void invalidate() { builds_ = 0; }
+  // Whether the next update would rebuild the list at these positions.
+  bool due(const Particles& p, int threads) const {
+    return skin_ <= 0.0 || builds_ == 0 || built_at_.size() != p.size() ||
+           moved_past_half_skin(p, threads);
+  }
+  // Periodic boundaries: pairs are found through the box's faces, each with its image shift.
+  void set_periodic(const PeriodicBox& box) { box_ = box; }
+  const PeriodicBox& periodic() const { return box_; }
 
 protected:
   explicit NeighborSearch(double skin) : skin_(skin) {}
+  PeriodicBox box_;
   // The list of pairs closer than r_i + r_j + skin at these positions.
   virtual void build(const Particles& p, HalfList& list) = 0;
 
@@ -147,7 +168,16 @@ std::unique_ptr<NeighborSearch> make_neighbor_search(NeighborMethod method, doub
 
 inline int CellGrid::coord(double x, int axis) const {
   // Clamped as a double, so that no value outside int (nor a NaN) is converted.
-  const double c = (x - origin_[axis]) * inv_size_;
+  const double c = (x - origin_[axis]) * inv_size_[axis];
+  if (wraps_[static_cast<std::size_t>(axis)]) {
+    // Along a periodic axis, a particle standing outside the box (up to half a skin between
+    // rebuilds) belongs to the cell of its image inside.
+    if (!(std::abs(c) < 1e9))
+      return 0;
+    const long d = dims_[axis];
+    const long k = static_cast<long>(std::floor(c)) % d;
+    return static_cast<int>(k < 0 ? k + d : k);
+  }
   if (!(c >= 0.0))
     return 0;
   const int last = dims_[axis] - 1;
@@ -155,13 +185,32 @@ inline int CellGrid::coord(double x, int axis) const {
 }
 
 template <class F> void CellGrid::for_each_near(const Vec3& x, F&& f) const {
-  const int cx = coord(x.x(), 0), cy = coord(x.y(), 1), cz = coord(x.z(), 2);
-  for (int z = std::max(cz - 1, 0); z <= std::min(cz + 1, dims_[2] - 1); ++z)
-    for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, dims_[1] - 1); ++y)
-      for (int xx = std::max(cx - 1, 0); xx <= std::min(cx + 1, dims_[0] - 1); ++xx) {
-        const std::size_t c =
-            (static_cast<std::size_t>(z) * dims_[1] + static_cast<std::size_t>(y)) * dims_[0] +
-            static_cast<std::size_t>(xx);
+  // The neighbouring cell coordinates along each axis: clamped at the grid's ends, wrapped round
+  // along a periodic axis, and each cell once.
+  int near[3][3], count[3];
+  for (int a = 0; a < 3; ++a) {
+    const int c = coord(x[a], a), d = dims_[a];
+    count[a] = 0;
+    for (int o = -1; o <= 1; ++o) {
+      int k = c + o;
+      if (wraps_[static_cast<std::size_t>(a)])
+        k = (k + d) % d;
+      else if (k < 0 || k >= d)
+        continue;
+      bool seen = false;
+      for (int m = 0; m < count[a]; ++m)
+        seen = seen || near[a][m] == k;
+      if (!seen)
+        near[a][count[a]++] = k;
+    }
+  }
+  for (int iz = 0; iz < count[2]; ++iz)
+    for (int iy = 0; iy < count[1]; ++iy)
+      for (int ix = 0; ix < count[0]; ++ix) {
+        const std::size_t c = (static_cast<std::size_t>(near[2][iz]) * dims_[1] +
+                               static_cast<std::size_t>(near[1][iy])) *
+                                  dims_[0] +
+                              static_cast<std::size_t>(near[0][ix]);
         for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k)
           f(members_[k]);
       }

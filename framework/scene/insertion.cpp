@@ -200,7 +200,8 @@ private:
 
 std::vector<ParticleSpec> insert_particles(const InsertSpec& spec,
                                            const std::vector<ParticleSpec>& existing,
-                                           const std::vector<PlaneWall>& walls) {
+                                           const std::vector<PlaneWall>& walls,
+                                           const PeriodicBox& box) {
   const InsertRegion& g = spec.region;
   InsertionRandom random(spec.seed);
   // The radii first, so that the count of a solid fraction does not depend on placement.
@@ -263,6 +264,39 @@ std::vector<ParticleSpec> insert_particles(const InsertSpec& spec,
   for (const ParticleSpec* p : large)
     obstacles.add(p->position, p->radius);
 
+  // x and, along each periodic axis whose face it is within reach of, its image across it.
+  const double reach = r_new + std::max(r_new, r_large);
+  const auto overlaps_any = [&](const Vec3& x, double r) {
+    const auto one = [&](const Vec3& y) {
+      return grid.overlaps(y, r) || (!large.empty() && obstacles.overlaps(y, r));
+    };
+    if (!box.any())
+      return one(x);
+    std::array<std::array<double, 2>, 3> shifts{}; // per axis: 0 and one shift, or 0 twice
+    for (int a = 0; a < 3; ++a) {
+      const auto sa = static_cast<std::size_t>(a);
+      shifts[sa] = {0.0, 0.0};
+      if (!box.periodic[sa])
+        continue;
+      if (x[a] - box.lo[a] < reach)
+        shifts[sa][1] = box.length(a);
+      else if (box.hi[a] - x[a] < reach)
+        shifts[sa][1] = -box.length(a);
+    }
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j)
+        for (int k = 0; k < 2; ++k) {
+          if ((i && shifts[0][1] == 0.0) || (j && shifts[1][1] == 0.0) ||
+              (k && shifts[2][1] == 0.0))
+            continue;
+          if (one(x + Vec3(shifts[0][static_cast<std::size_t>(i)],
+                           shifts[1][static_cast<std::size_t>(j)],
+                           shifts[2][static_cast<std::size_t>(k)])))
+            return true;
+        }
+    return false;
+  };
+
   std::vector<ParticleSpec> out;
   out.reserve(radii.size());
   for (std::size_t n = 0; n < radii.size(); ++n) {
@@ -272,7 +306,7 @@ std::vector<ParticleSpec> insert_particles(const InsertSpec& spec,
       const Vec3 x = draw_position(spec.region, r, random);
       const bool clear = std::all_of(walls.begin(), walls.end(),
                                      [&](const PlaneWall& w) { return w.signed_distance(x) >= r; });
-      if (!clear || grid.overlaps(x, r) || (!large.empty() && obstacles.overlaps(x, r)))
+      if (!clear || overlaps_any(x, r))
         continue;
       grid.add(x, r);
       ParticleSpec p;

@@ -4,6 +4,7 @@
 // they overlap nothing (random sequential addition), reproducibly from a seed. The scene reader
 // (io/scene_yaml.cpp) turns each block into an InsertSpec and appends what insert_particles
 // returns to the scene's particles. doc/physics.md section 17 explains the choices.
+#include "neighbor/periodic_box.hpp"
 #include "scene/scene.hpp"
 
 #include <cstdint>
@@ -89,9 +90,12 @@ double draw_radius(const SizeDistribution& d, InsertionRandom& random);
 // solid_fraction x the region's volume), then placed largest first, each at the first of up to
 // `attempts` uniform positions in the region where it overlaps none of `existing`, of the
 // particles placed before it, or of `walls` (and lies on the inner side of every wall). Throws
-// InsertionError when a particle finds no place.
+// InsertionError when a particle finds no place. With periodic axes in `box`, a position is
+// also tested at its images across the faces it is near, so no two particles overlap through a
+// face.
 std::vector<ParticleSpec> insert_particles(const InsertSpec& spec,
                                            const std::vector<ParticleSpec>& existing,
-                                           const std::vector<PlaneWall>& walls);
+                                           const std::vector<PlaneWall>& walls,
+                                           const PeriodicBox& box = {});
 
 } // namespace vdem

@@ -166,6 +166,8 @@ struct Scene {
   std::vector<Material> materials;
   ContactSpec contact;
   std::vector<PlaneWall> walls;
+  // Periodic boundaries along any of x, y, z (neighbor/periodic_box.hpp); none by default.
+  PeriodicBox periodic;
   std::vector<ParticleSpec> particles;
   // A uniform gas acting on every particle (drag and buoyancy); none: vacuum, and nothing of
   // the gas is built (forces/uniform_gas.hpp).

@@ -77,15 +77,18 @@ void check_initial_overlaps(const Scene& s) {
   const Particles p = make_particles(s);
   CellGrid grid;
   HalfList list;
-  build_half_list(p, 0.0, grid, list);
+  build_half_list(p, 0.0, grid, list, s.periodic);
   for (std::size_t i = 0; i < p.size(); ++i)
     for (std::uint32_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
       const std::size_t j = list.neighbors[k];
-      const double d = (p.position[i] - p.position[j]).norm(), reach = p.radius[i] + p.radius[j];
+      const Vec3 shift = list.shift.empty() ? Vec3::Zero() : list.shift[k];
+      const double d = (p.position[i] - p.position[j] - shift).norm();
+      const double reach = p.radius[i] + p.radius[j];
       fail(s, fmt::format("particles[{}].position", j),
-           fmt::format("overlaps particles[{}] at start by {:.6g} m (centres {} m apart, radii "
+           fmt::format("overlaps particles[{}] at start by {:.6g} m (centres {} m apart{}, radii "
                        "{} + {} m); {}",
-                       i, reach - d, d, p.radius[i], p.radius[j], kAllowOverlap));
+                       i, reach - d, d, shift == Vec3::Zero() ? "" : " through a periodic face",
+                       p.radius[i], p.radius[j], kAllowOverlap));
     }
 }
 

@@ -92,6 +92,15 @@ public:
     }
     if (gas_ && forces_->energy_accounting())
       throw std::invalid_argument("energy accounting does not include a gas's work");
+    periodic_ = forces_->periodic().any();
+    wrap_after_step_ = periodic_ && !forces_->search(); // with a search, its rebuilds wrap
+    if (periodic_) {
+      // Every particle starts inside the box, its image counts kept from there.
+      if (p_.image.size() != p_.size())
+        p_.image.assign(p_.size(), {0, 0, 0});
+      for (std::size_t i = 0; i < p_.size(); ++i)
+        forces_->periodic().wrap(p_.position[i], p_.image[i]);
+    }
     evaluate();
     if (forces_->energy_accounting())
       start_energy_accounting();
@@ -106,7 +115,7 @@ public:
     // A scene without pair contacts with a staged integrator takes each step particle by
     // particle (fused_step); decided once per run.
     const bool fused = Integrator::staged && forces_->per_particle() && !p_.rotates() && !energy_ &&
-                       fixed_.empty();
+                       fixed_.empty() && !periodic_;
     while (steps_ < last) {
       advance(fused);
       if (!observer(static_cast<const Engine&>(*this)))
@@ -149,6 +158,10 @@ public:
     p_.acceleration = q.acceleration;
     p_.force = q.force;
     p_.contacts = q.contacts;
+    // Image counts enter only the energy balance, which a resumed run does not keep.
+    if (periodic_)
+      p_.image = q.image.size() == q.size() ? q.image
+                                            : std::vector<std::array<int, 3>>(q.size(), {0, 0, 0});
     if (p_.rotates()) {
       p_.angular_velocity = q.angular_velocity;
       p_.angular_acceleration = q.angular_acceleration;
@@ -254,7 +267,11 @@ private:
     const Vec3 g = forces_->gravity();
     for (std::size_t i = 0; i < p_.size(); ++i) {
       b.kinetic_translational += 0.5 * p_.mass[i] * p_.velocity[i].squaredNorm();
-      b.potential -= p_.mass[i] * g.dot(p_.position[i]);
+      // Unwrapped: a particle that crossed a periodic face along gravity keeps its height.
+      b.potential -=
+          p_.mass[i] * g.dot(p_.image.empty()
+                                 ? p_.position[i]
+                                 : forces_->periodic().unwrapped(p_.position[i], p_.image[i]));
       if (p_.rotates())
         b.kinetic_rotational += 0.5 * p_.angular_velocity[i].squaredNorm() / p_.inv_inertia[i];
     }
@@ -295,6 +312,8 @@ private:
     }
     integrator_.step(p_, dt_, threads_, System{this});
     ++steps_;
+    if (wrap_after_step_) [[unlikely]]
+      forces_->wrap_periodic(p_);
     if (energy_) [[unlikely]]
       account_step();
     check_health();
@@ -437,6 +456,8 @@ private:
   bool energy_ = false;
   EnergyBalance ledger_;           // the power parts integrated so far, the initial energy
   std::vector<std::size_t> fixed_; // the fixed particles' slots (Particles::fixed)
+  bool periodic_ = false;          // periodic boundaries
+  bool wrap_after_step_ = false;   // periodic without pair contacts: wrapped after each step
   EnergyBalance start_;            // the mechanical energy where the balance began
   ContactEnergy previous_, before_previous_; // the contacts' powers one and two evaluations back
   double tangential_at_start_ = 0.0, rolling_at_start_ = 0.0; // the history springs' energies

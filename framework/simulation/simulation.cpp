@@ -27,10 +27,13 @@ template class ContactForces<HertzMindlinRollingTableModel>;
 std::unique_ptr<ForceField> make_force_field(const Scene& scene, double dt) {
   return with_contact_models(scene, [&](auto models) -> std::unique_ptr<ForceField> {
     using Model = decltype(models.pair);
-    return std::make_unique<ContactForces<Model>>(
+    auto forces = std::make_unique<ContactForces<Model>>(
         std::move(models.pair), std::move(models.wall), scene.walls, scene.gravity,
         make_neighbor_search(resolve_neighbor_method(scene), resolve_skin(scene)),
         resolve_threads(scene), dt);
+    if (scene.periodic.any())
+      forces->set_periodic(scene.periodic);
+    return forces;
   });
 }
 

@@ -67,12 +67,17 @@ template <class E> void run_to(E& e, long steps) {
 
 // A bed of unequal spheres thrown about in a box under gravity: pair and wall contacts, and
 // motion enough for the Verlet list to be rebuilt many times.
+// periodic: the side walls replaced by periodic x and y, the tilted gravity driving the bed
+// across the faces.
 std::string bed_scene(const std::string& integrator, int n,
-                      const std::string& contact = "{k_n: 200, e_n: 0.7}") {
+                      const std::string& contact = "{k_n: 200, e_n: 0.7}", bool periodic = false) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<std::pair<Vec3, double>> placed;
   std::string particles;
+  // Periodic: the bed also drifts across the faces, 1 mm every 1000 steps or so, so particles
+  // are wrapped all through the run, each at a rebuild.
+  const Vec3 drift = periodic ? Vec3(0.8, 0.5, 0.0) : Vec3::Zero();
   while (static_cast<int>(placed.size()) < n) {
     const double r = 0.4e-3 + 0.4e-3 * u(rng);
     const Vec3 x(1e-3 + 8e-3 * u(rng), 1e-3 + 8e-3 * u(rng), 1e-3 + 8e-3 * u(rng));
@@ -84,20 +89,25 @@ std::string bed_scene(const std::string& integrator, int n,
     placed.emplace_back(x, r);
     particles += fmt::format("  - {{position: [{:.17g}, {:.17g}, {:.17g}], velocity: [{:.17g}, "
                              "{:.17g}, {:.17g}], radius: {:.17g}, material: m}}\n",
-                             x.x(), x.y(), x.z(), 0.3 * (u(rng) - 0.5), 0.3 * (u(rng) - 0.5),
-                             0.3 * (u(rng) - 0.5), r);
+                             x.x(), x.y(), x.z(), drift.x() + 0.3 * (u(rng) - 0.5),
+                             drift.y() + 0.3 * (u(rng) - 0.5), 0.3 * (u(rng) - 0.5), r);
   }
   return fmt::format(R"(gravity: [0.3, -0.2, -9.81]
 materials: [{{name: m, density: 2500}}]
 contact: {}
-walls: [{{box: {{min: [0, 0, 0], max: [0.01, 0.01, 0.01]}}}}]
+{}
 neighbor_search: {{method: verlet_list}}
 particles:
 {}integrator: {}
 time_step: {{fraction_of_collision_time: 0.02}}
 end_time: 1.0
 )",
-                     contact, particles, integrator);
+                     contact,
+                     periodic ? "walls: [{plane: {point: [0, 0, 0], normal: [0, 0, 1]}}, {plane: "
+                                "{point: [0, 0, 0.01], normal: [0, 0, -1]}}]\nperiodic: {x: [0, "
+                                "0.01], y: [0, 0.01]}"
+                              : "walls: [{box: {min: [0, 0, 0], max: [0.01, 0.01, 0.01]}}]",
+                     particles, integrator);
 }
 
 std::string bounce_scene(const std::string& integrator) {
@@ -191,6 +201,39 @@ TEST(Checkpoint, FrictionalBedResumesBitIdenticallyWithItsHistoryAndSpins) {
   for (const char* integ : {"symplectic_euler", "velocity_verlet", "adams_bashforth_mfix"})
     expect_resume_is_bit_identical(bed_scene(integ, 40, linear),
                                    fmt::format("friction_bed_{}", integ), 1500, true);
+}
+
+// Periodic boundaries: positions are wrapped where the list is rebuilt, so a resumed run must
+// rebuild the list the saved one had (at its build positions) to wrap at the same steps. For
+// every integrator (event_rk4 wraps after its steps), frictionless and with friction's history
+// across the faces; the particles stay within half a skin of the box throughout.
+TEST(Checkpoint, PeriodicBedResumesBitIdentically) {
+  const std::string linear = "{k_n: 200, e_n: 0.7, tangential: {law: linear, k_t_ratio: 0.4, "
+                             "damping: 0.5, friction: 0.5}}";
+  for (const char* integ : kIntegrators)
+    for (const std::string& contact : {std::string("{k_n: 200, e_n: 0.7}"), linear}) {
+      const std::string name = fmt::format("periodic_bed_{}_{}", integ, contact.size());
+      const std::string yaml = bed_scene(integ, 40, contact, true);
+      expect_resume_is_bit_identical(yaml, name, 1500, true);
+      Simulation sim = compose(parse_scene(yaml, name + ".yaml"));
+      std::visit(
+          [&](auto& e) {
+            const double skin = e.forces().search()->skin();
+            double outside = 0.0; // farthest any centre stood outside [0, 0.01) along x, y
+            int crossed = 0;
+            e.run(1e300, [&](const auto& en) {
+              for (const Vec3& x : en.particles().position)
+                for (int a = 0; a < 2; ++a)
+                  outside = std::max({outside, -x[a], x[a] - 0.01});
+              return en.steps() < 3000;
+            });
+            for (const auto& im : e.particles().image)
+              crossed += im[0] != 0 || im[1] != 0;
+            EXPECT_LE(outside, 0.5 * skin) << name;
+            EXPECT_GT(crossed, 0) << name << ": the bed must cross the faces";
+          },
+          sim);
+    }
 }
 
 namespace {

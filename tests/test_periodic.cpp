@@ -406,19 +406,26 @@ end_time: 0.1
             std::string::npos);
 }
 
-// Insertion into a region 2 mm wider than a periodic box on each side, at a solid fraction of
-// 0.2 of the region (0.29 of the box, once wrapped): no two spheres overlap through a face (the
-// start check would refuse the scene), and spheres do straddle the faces.
+// Insertion into a region 1 cm wider than a periodic box of 3 cm on each side (more than a reach:
+// candidates are wrapped into the box before they are tested), at a solid fraction of 0.04 of
+// the region (0.19 of the box), then a second block in a slab at the low x face, which must see
+// the first block's spheres at the high face: no two spheres overlap through a face (the start
+// check would refuse the scene), and spheres do straddle the faces.
 TEST(PeriodicScene, InsertionLeavesNoOverlapThroughTheFaces) {
   const Scene s = parse_scene(R"(materials: [{name: m, density: 2500}]
 contact: {k_n: 1.0e4, e_n: 0.9}
 periodic: {x: [0, 0.03], y: [0, 0.03], z: [0, 0.03]}
 insert:
-  - region: {box: {min: [-0.002, -0.002, -0.002], max: [0.032, 0.032, 0.032]}}
-    solid_fraction: 0.2
+  - region: {box: {min: [-0.01, -0.01, -0.01], max: [0.04, 0.04, 0.04]}}
+    solid_fraction: 0.04
     radius: {uniform: {min: 0.0015, max: 0.002}}
     material: m
     seed: 4
+  - region: {box: {min: [0, 0, 0], max: [0.006, 0.03, 0.03]}}
+    count: 40
+    radius: 0.0012
+    material: m
+    seed: 5
 integrator: velocity_verlet
 time_step: {value: 1.0e-5}
 end_time: 0.001
@@ -441,7 +448,7 @@ end_time: 0.001
   }
   std::printf("insert: %zu spheres, %d straddle a face, closest pair at %.4f of r_i + r_j\n",
               s.particles.size(), straddling, worst);
-  EXPECT_GT(s.particles.size(), 300u);
-  EXPECT_GT(straddling, 100);
+  EXPECT_GT(s.particles.size(), 250u);
+  EXPECT_GT(straddling, 50);
   EXPECT_GE(worst, 1.0);
 }

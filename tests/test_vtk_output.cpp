@@ -125,6 +125,28 @@ TEST(VtkRotation, RotatingParticlesCarryTheirSpinAndTorque) {
   }
 }
 
+TEST(VtkPeriodic, WrappedParticlesCarryTheirImageCounts) {
+  // Only with periodic boundaries (Particles::image sized): the counts, read back exactly.
+  const fs::path dir = fresh_dir("vtk_periodic");
+  VtkSeriesWriter w(dir.string(), VtkEncoding::Binary);
+  Particles p = sample_particles();
+  w.write_frame(0.0, p);
+  p.image.assign(p.size(), {0, 0, 0});
+  p.image[1] = {-2, 0, 7};
+  w.write_frame(0.5, p);
+  EXPECT_EQ(test::read_vtp(dir / "particles_000000.vtp")->GetPointData()->GetArray("image"),
+            nullptr);
+  const auto wrapped = test::read_vtp(dir / "particles_000001.vtp");
+  vtkDataArray* im = wrapped->GetPointData()->GetArray("image");
+  ASSERT_NE(im, nullptr);
+  ASSERT_EQ(im->GetNumberOfComponents(), 3);
+  for (vtkIdType i = 0; i < static_cast<vtkIdType>(p.size()); ++i) {
+    const double* k = im->GetTuple3(i);
+    const auto& want = p.image[static_cast<std::size_t>(i)];
+    EXPECT_EQ(Vec3(k[0], k[1], k[2]), Vec3(want[0], want[1], want[2]));
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Encodings, VtkRoundTrip,
                          ::testing::Values(VtkEncoding::Binary, VtkEncoding::Ascii));
 

@@ -134,7 +134,10 @@ public:
   // result: the wall clearances of the fused pass only skip particles whose force is exactly
   // zero, and are measured again on first use.
   virtual std::vector<HistoryTable> save_history() const = 0;
-  virtual void restore_history(const std::vector<HistoryTable>& tables, const Particles& p) = 0;
+  // list_built_at (periodic boundaries, else empty): the positions the saved run's list was
+  // built at, rebuilt there so that its rebuilds and wraps fall at the same steps.
+  virtual void restore_history(const std::vector<HistoryTable>& tables, const Particles& p,
+                               const std::vector<Vec3>& list_built_at = {}) = 0;
 
   // Without pair contacts each particle's forces depend on its own state only, so a step can
   // be taken particle by particle (Engine's fused pass): begin_particle_pass, then
@@ -179,6 +182,20 @@ public:
       search_->set_periodic(box);
   }
   const PeriodicBox& periodic() const { return box_; }
+  // After a step (Engine, where the evaluations do not wrap): wrapped where the list is due for a
+  // rebuild anyway, or every step without a list.
+  [[gnu::noinline]] void wrap_if_due(Particles& p) {
+    if (!search_) {
+      wrap_periodic(p);
+      return;
+    }
+    if (search_->due(p, threads_) && wrap_periodic(p))
+      search_->invalidate();
+  }
+  std::vector<Vec3> periodic_list_built_at() const {
+    return box_.any() && search_ && search_->skin() > 0.0 ? search_->built_at()
+                                                          : std::vector<Vec3>{};
+  }
   [[gnu::noinline]] bool wrap_periodic(Particles& p) const {
     if (p.image.size() != p.size())
       p.image.assign(p.size(), {0, 0, 0});
@@ -415,7 +432,8 @@ public:
     else
       return {};
   }
-  void restore_history(const std::vector<HistoryTable>& tables, const Particles& p) override {
+  void restore_history(const std::vector<HistoryTable>& tables, const Particles& p,
+                       const std::vector<Vec3>& list_built_at = {}) override {
     if constexpr (Model::has_state) {
       for (const char* name : {"pair", "wall"}) {
         const auto t = std::find_if(tables.begin(), tables.end(),
@@ -430,8 +448,13 @@ public:
     }
     // Rebuilt at the restored positions: rebind() carries each touching state to its new entry.
     if (search_) {
-      search_->invalidate();
-      refresh_lists(p);
+      if (!list_built_at.empty() && box_.any()) {
+        search_->rebuild_at(p, list_built_at);
+        after_rebuild(p);
+      } else {
+        search_->invalidate();
+        refresh_lists(p);
+      }
     }
     clearance2_.clear(); // measured again at the next fused pass
   }

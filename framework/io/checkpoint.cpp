@@ -185,6 +185,8 @@ void write_contents(const H5::H5File& file, const Scene& scene, const std::strin
       put_vec3(g, "angular_acceleration", p.angular_acceleration);
       put_vec3(g, "torque", p.torque);
     }
+    if (!data.engine.list_built_at.empty())
+      put_vec3(g, "list_built_at", data.engine.list_built_at);
 
     const H5::Group ig = file.createGroup("integrator");
     for (const NamedArray& a : data.engine.integrator)
@@ -314,6 +316,8 @@ void read_checkpoint(const std::string& path, const Scene& scene, const std::str
       r.vec3(g, "angular_acceleration", p.angular_acceleration);
       r.vec3(g, "torque", p.torque);
     }
+    if (!e.list_built_at.empty()) // periodic boundaries with a Verlet list: sized by the run
+      r.vec3(g, "list_built_at", e.list_built_at);
 
     // The integrator's history: each array the run's scheme keeps, of the size it was saved at
     // (empty before a multistep scheme's first step).

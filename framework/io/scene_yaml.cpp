@@ -1072,6 +1072,15 @@ void check_periodic(const Scene& s) {
                                 "parallel to {} or the axis not periodic",
                                 shown(w.name), w.normal[a], names[a], names[a]));
     const double need = 2.0 * (2.0 * r_max + skin), length = s.periodic.length(a);
+    // Far outside, wrapping would lose the position's digits (and stops at 1e6 lengths).
+    for (std::size_t i = 0; i < s.particles.size(); ++i) {
+      const double x = s.particles[i].position[a];
+      if (!(std::abs(x - s.periodic.lo[a]) <= 1e3 * length))
+        r.fail(fmt::format("particles[{}].position", i),
+               fmt::format("{} = {} m is more than 1000 box lengths from the periodic box "
+                           "[{}, {}]",
+                           names[a], x, s.periodic.lo[a], s.periodic.hi[a]));
+    }
     if (!(length > need))
       r.fail(key, fmt::format("the box is {:.6g} m long along {}, and must be longer than 2 (2 "
                               "r_max + skin) = {:.6g} m (r_max {:.6g} m, skin {:.6g} m), so "

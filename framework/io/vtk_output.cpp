@@ -135,6 +135,16 @@ void VtkSeriesWriter::write_frame(double time, const Particles& p) {
     pd->AddArray(vector_array("angular_velocity", p.angular_velocity));
     pd->AddArray(vector_array("torque", p.torque));
   }
+  // Periodic boundaries: the box lengths each particle was wrapped by along x, y, z, so that
+  // unwrapped paths can be rebuilt (x + image L); positions are written wrapped.
+  if (!p.image.empty()) {
+    vtkNew<vtkIntArray> image;
+    image->SetName("image");
+    image->SetNumberOfComponents(3);
+    for (const std::array<int, 3>& k : p.image)
+      image->InsertNextTuple3(k[0], k[1], k[2]);
+    pd->AddArray(image);
+  }
   pd->SetActiveScalars("speed");
   write_next_frame(time, data);
 }

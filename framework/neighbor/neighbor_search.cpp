@@ -47,7 +47,9 @@ void CellGrid::build(const Particles& p, double cell_size, const PeriodicBox& bo
     if (wraps_[sa]) {
       // The box, in whole cells no smaller than asked (at least one).
       origin_[a] = box.lo[a];
-      dims_[a] = std::max(1, static_cast<int>(std::floor(box.length(a) / size)));
+      // Cells a hair larger than asked: a position that rounds into the next cell at a face is
+      // then still farther than a reach from the cells it is not searched against.
+      dims_[a] = std::max(1, static_cast<int>(std::floor(box.length(a) / (size * (1.0 + 1e-9)))));
       inv_size_[a] = dims_[a] / box.length(a);
     } else {
       inv_size_[a] = 1.0 / size;

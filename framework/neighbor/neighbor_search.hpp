@@ -77,13 +77,13 @@ public:
   // Brings the list up to date for these positions; true when it was rebuilt. Loops over the
   // particles run on `threads` threads.
   bool update(const Particles& p, int threads) {
-    if (skin_ > 0.0 && builds_ > 0 && built_at_.size() == p.size() &&
-        !moved_past_half_skin(p, threads))
+    if (skin_ > 0.0 && !stale_ && built_at_.size() == p.size() && !moved_past_half_skin(p, threads))
       return false;
     build(p, list_);
     if (skin_ > 0.0)
       built_at_ = p.position;
     ++builds_;
+    stale_ = false;
     return true;
   }
   // Pairs may come within this distance of touching before the list is rebuilt, m.
@@ -91,11 +91,23 @@ public:
   const HalfList& pairs() const { return list_; }
   long builds() const { return builds_; }
   // The next update rebuilds, whatever the particles moved (after a restored state).
-  void invalidate() { builds_ = 0; }
+  void invalidate() { stale_ = true; }
   // Whether the next update would rebuild the list at these positions.
   bool due(const Particles& p, int threads) const {
-    return skin_ <= 0.0 || builds_ == 0 || built_at_.size() != p.size() ||
+    return skin_ <= 0.0 || stale_ || built_at_.size() != p.size() ||
            moved_past_half_skin(p, threads);
+  }
+  // The positions the list was last built at (a search with a skin).
+  const std::vector<Vec3>& built_at() const { return built_at_; }
+  // The list as it was built at positions `at` (a restored run): the same pairs and shifts,
+  // and the next rebuild comes when it would have.
+  void rebuild_at(const Particles& p, const std::vector<Vec3>& at) {
+    Particles q = p;
+    q.position = at;
+    build(q, list_);
+    built_at_ = at;
+    ++builds_;
+    stale_ = false;
   }
   // Periodic boundaries: pairs are found through the box's faces, each with its image shift.
   void set_periodic(const PeriodicBox& box) { box_ = box; }
@@ -126,6 +138,7 @@ private:
   HalfList list_;
   std::vector<Vec3> built_at_;
   long builds_ = 0;
+  bool stale_ = true; // the next update rebuilds: nothing built yet, or invalidated
 };
 
 // Every pair, rebuilt every step: the reference, for tiny N.

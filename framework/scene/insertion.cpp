@@ -237,6 +237,17 @@ std::vector<ParticleSpec> insert_particles(const InsertSpec& spec,
 
   Vec3 lo, hi;
   bounds(spec.region, lo, hi);
+  // Periodic axes: positions are tested and kept inside the box, whatever the region spans.
+  for (int a = 0; a < 3; ++a)
+    if (box.periodic[static_cast<std::size_t>(a)]) {
+      lo[a] = std::min(lo[a], box.lo[a]);
+      hi[a] = std::max(hi[a], box.hi[a]);
+    }
+  const auto inside = [&](Vec3 x) {
+    std::array<int, 3> image{0, 0, 0};
+    box.wrap(x, image);
+    return x;
+  };
   const double r_new = radii.empty() ? 0.0 : radii.front();
   // Listed particles that could touch the region: those no larger than the largest new one in
   // the grid of the new ones (cells of 2 r_new), larger ones in a grid of their own (cells of
@@ -244,9 +255,9 @@ std::vector<ParticleSpec> insert_particles(const InsertSpec& spec,
   std::vector<const ParticleSpec*> small, large;
   double r_large = 0.0;
   for (const ParticleSpec& p : existing) {
+    const Vec3 x = inside(p.position);
     const Vec3 pad = Vec3::Constant(p.radius + r_new);
-    if ((p.position.array() >= (lo - pad).array()).all() &&
-        (p.position.array() <= (hi + pad).array()).all()) {
+    if ((x.array() >= (lo - pad).array()).all() && (x.array() <= (hi + pad).array()).all()) {
       if (p.radius <= r_new) {
         small.push_back(&p);
       } else {
@@ -258,11 +269,11 @@ std::vector<ParticleSpec> insert_particles(const InsertSpec& spec,
   Grid grid(lo - Vec3::Constant(r_new), hi + Vec3::Constant(r_new), 2.0 * r_new,
             radii.size() + small.size());
   for (const ParticleSpec* p : small)
-    grid.add(p->position, p->radius);
+    grid.add(inside(p->position), p->radius);
   Grid obstacles(lo - Vec3::Constant(r_large), hi + Vec3::Constant(r_large), 2.0 * r_large,
                  large.size());
   for (const ParticleSpec* p : large)
-    obstacles.add(p->position, p->radius);
+    obstacles.add(inside(p->position), p->radius);
 
   // x and, along each periodic axis whose face it is within reach of, its image across it.
   const double reach = r_new + std::max(r_new, r_large);
@@ -303,7 +314,7 @@ std::vector<ParticleSpec> insert_particles(const InsertSpec& spec,
     const double r = radii[n];
     bool placed = false;
     for (long attempt = 0; attempt < spec.attempts && !placed; ++attempt) {
-      const Vec3 x = draw_position(spec.region, r, random);
+      const Vec3 x = inside(draw_position(spec.region, r, random));
       const bool clear = std::all_of(walls.begin(), walls.end(),
                                      [&](const PlaneWall& w) { return w.signed_distance(x) >= r; });
       if (!clear || overlaps_any(x, r))

@@ -48,6 +48,9 @@ struct EngineState {
   Particles particles;
   IntegratorHistory integrator;              // e.g. Adams-Bashforth's previous rates
   std::vector<HistoryTable> contact_history; // none for a model without history
+  // Periodic boundaries with a Verlet list: the positions its list was built at, so that a
+  // restored run rebuilds the same list and wraps at the same steps (empty otherwise).
+  std::vector<Vec3> list_built_at;
 };
 
 // A run's energy balance (doc/physics.md section 15), kept when the scene asks (`energy: true`,
@@ -93,7 +96,10 @@ public:
     if (gas_ && forces_->energy_accounting())
       throw std::invalid_argument("energy accounting does not include a gas's work");
     periodic_ = forces_->periodic().any();
-    wrap_after_step_ = periodic_ && !forces_->search(); // with a search, its rebuilds wrap
+    // A staged scheme's evaluation that rebuilds the list wraps first; event_rk4's frozen stages
+    // rebuild without wrapping, and a scene without pair contacts has no list: those are
+    // wrapped after the step, where the list is due (ForceField::wrap_if_due).
+    wrap_after_step_ = periodic_ && (!forces_->search() || !Integrator::staged);
     if (periodic_) {
       // Every particle starts inside the box, its image counts kept from there.
       if (p_.image.size() != p_.size())
@@ -140,7 +146,12 @@ public:
   const Integrator& integrator() const { return integrator_; }
 
   EngineState state() const {
-    return {steps_, evaluations_, p_, integrator_.history(), forces_->save_history()};
+    return {steps_,
+            evaluations_,
+            p_,
+            integrator_.history(),
+            forces_->save_history(),
+            forces_->periodic_list_built_at()};
   }
   // Continues from a state taken of an engine composed from the same scene. Throws
   // std::invalid_argument naming what does not fit (another number of particles, other ids).
@@ -167,7 +178,11 @@ public:
       p_.angular_acceleration = q.angular_acceleration;
       p_.torque = q.torque;
     }
-    forces_->restore_history(s.contact_history, p_);
+    if (!s.list_built_at.empty() && s.list_built_at.size() != p_.size())
+      throw std::invalid_argument(fmt::format("the state's list was built at {} positions, the "
+                                              "run has {} particles",
+                                              s.list_built_at.size(), p_.size()));
+    forces_->restore_history(s.contact_history, p_, s.list_built_at);
     steps_ = s.steps;
     evaluations_ = s.evaluations;
     // The balance is not part of the state: the contacts' energies at the restored state would
@@ -313,7 +328,7 @@ private:
     integrator_.step(p_, dt_, threads_, System{this});
     ++steps_;
     if (wrap_after_step_) [[unlikely]]
-      forces_->wrap_periodic(p_);
+      forces_->wrap_if_due(p_);
     if (energy_) [[unlikely]]
       account_step();
     check_health();

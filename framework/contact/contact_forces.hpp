@@ -300,8 +300,9 @@ public:
       });
       if (!frozen_) {
         if (box_.any()) [[unlikely]]
-          wrap_before_rebuild(p);
-        refresh_lists(p);
+          refresh_lists_wrapping(p);
+        else
+          refresh_lists(p);
       }
       for (std::size_t k = 0; k < wall_candidates_.size(); ++k)
         wall_contact<kE>(p, wall_candidates_[k].particle, wall_candidates_[k].wall, k, t);
@@ -478,9 +479,9 @@ private:
   }
   // Where the list is about to be rebuilt: the particles back into the box first (an
   // event-locating scheme's frozen stages rebuild without this, from positions as they are).
-  [[gnu::noinline]] void wrap_before_rebuild(Particles& p) {
-    if (search_->due(p, threads_) && wrap_periodic(p))
-      search_->invalidate(); // rebuilt at the wrapped positions without testing again
+  [[gnu::noinline]] void refresh_lists_wrapping(Particles& p) {
+    if (search_->update_wrapping(p, threads_))
+      after_rebuild(p);
   }
   // x_i - x_j between the nearest images: for the loops outside the step (reports, event
   // tests), which have no list entry at hand. For a pair within reach the nearest image is the

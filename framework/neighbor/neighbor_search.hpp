@@ -92,6 +92,18 @@ public:
   long builds() const { return builds_; }
   // The next update rebuilds, whatever the particles moved (after a restored state).
   void invalidate() { stale_ = true; }
+  // update() with periodic boundaries: where the list is rebuilt, the particles are first
+  // wrapped back into the box (the shifts of the list before no longer matter then).
+  bool update_wrapping(Particles& p, int threads) {
+    if (!due(p, threads))
+      return false;
+    if (p.image.size() != p.size())
+      p.image.assign(p.size(), {0, 0, 0});
+    for (std::size_t i = 0; i < p.size(); ++i)
+      box_.wrap(p.position[i], p.image[i]);
+    stale_ = true;
+    return update(p, threads);
+  }
   // Whether the next update would rebuild the list at these positions.
   bool due(const Particles& p, int threads) const {
     return skin_ <= 0.0 || stale_ || built_at_.size() != p.size() ||

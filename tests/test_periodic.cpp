@@ -401,6 +401,24 @@ end_time: 0.1
   EXPECT_EQ(error("periodic: {x: [0, 0.1]}",
                   "walls: [{plane: {point: [0, 0, 0], normal: [0, 0, 1], name: floor}}]"),
             "no error");
+  // A particle 1000 box lengths away: wrapping it would lose its digits.
+  try {
+    parse_scene(R"(materials: [{name: m, density: 2500}]
+contact: {k_n: 1.0e4, e_n: 0.9}
+periodic: {z: [0, 0.1]}
+particles: [{position: [0, 0, 150.0], radius: 0.005, material: m}]
+integrator: velocity_verlet
+time_step: {value: 1.0e-4}
+end_time: 0.1
+)",
+                "far.yaml");
+    ADD_FAILURE() << "a particle 1500 box lengths away was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("particles[0].position: z = 150 m is more than 1000 box "
+                                         "lengths from the periodic box"),
+              std::string::npos)
+        << e.what();
+  }
   // Overlap through a face at the start is an overlap.
   EXPECT_NE(error("periodic: {x: [0.015, 0.044]}").find("through a periodic face"),
             std::string::npos);

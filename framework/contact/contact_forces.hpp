@@ -186,23 +186,15 @@ public:
   // rebuild anyway, or every step without a list.
   [[gnu::noinline]] void wrap_if_due(Particles& p) {
     if (!search_) {
-      wrap_periodic(p);
+      box_.wrap_all(p);
       return;
     }
-    if (search_->due(p, threads_) && wrap_periodic(p))
+    if (search_->due(p, threads_) && box_.wrap_all(p))
       search_->invalidate();
   }
   std::vector<Vec3> periodic_list_built_at() const {
     return box_.any() && search_ && search_->skin() > 0.0 ? search_->built_at()
                                                           : std::vector<Vec3>{};
-  }
-  [[gnu::noinline]] bool wrap_periodic(Particles& p) const {
-    if (p.image.size() != p.size())
-      p.image.assign(p.size(), {0, 0, 0});
-    bool moved = false;
-    for (std::size_t i = 0; i < p.size(); ++i)
-      moved = box_.wrap(p.position[i], p.image[i]) || moved;
-    return moved;
   }
   const NeighborSearch* search() const { return search_.get(); }
   int threads() const { return threads_; }

@@ -97,10 +97,7 @@ public:
   bool update_wrapping(Particles& p, int threads) {
     if (!due(p, threads))
       return false;
-    if (p.image.size() != p.size())
-      p.image.assign(p.size(), {0, 0, 0});
-    for (std::size_t i = 0; i < p.size(); ++i)
-      box_.wrap(p.position[i], p.image[i]);
+    box_.wrap_all(p);
     stale_ = true;
     return update(p, threads);
   }

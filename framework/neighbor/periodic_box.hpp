@@ -66,6 +66,17 @@ struct PeriodicBox {
     return moved;
   }
 
+  // Every particle of p back into the box, its image counts (sized here) kept; true when any
+  // position changed.
+  bool wrap_all(Particles& p) const {
+    if (p.image.size() != p.size())
+      p.image.assign(p.size(), {0, 0, 0});
+    bool moved = false;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      moved = wrap(p.position[i], p.image[i]) || moved;
+    return moved;
+  }
+
   // The position x would have had without wrapping.
   Vec3 unwrapped(const Vec3& x, const std::array<int, 3>& image) const {
     Vec3 u = x;

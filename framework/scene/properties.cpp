@@ -29,11 +29,8 @@ Particles make_particles(const Scene& scene) {
     if (s.fixed)
       p.fix(p.size() - 1);
   }
-  if (scene.periodic.any()) { // each particle starts inside the box
-    p.image.assign(p.size(), {0, 0, 0});
-    for (std::size_t i = 0; i < p.size(); ++i)
-      scene.periodic.wrap(p.position[i], p.image[i]);
-  }
+  if (scene.periodic.any()) // each particle starts inside the box
+    scene.periodic.wrap_all(p);
   return p;
 }
 

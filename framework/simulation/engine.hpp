@@ -100,13 +100,8 @@ public:
     // rebuild without wrapping, and a scene without pair contacts has no list: those are
     // wrapped after the step, where the list is due (ForceField::wrap_if_due).
     wrap_after_step_ = periodic_ && (!forces_->search() || !Integrator::staged);
-    if (periodic_) {
-      // Every particle starts inside the box, its image counts kept from there.
-      if (p_.image.size() != p_.size())
-        p_.image.assign(p_.size(), {0, 0, 0});
-      for (std::size_t i = 0; i < p_.size(); ++i)
-        forces_->periodic().wrap(p_.position[i], p_.image[i]);
-    }
+    if (periodic_) // every particle starts inside the box, its image counts kept from there
+      forces_->periodic().wrap_all(p_);
     evaluate();
     if (forces_->energy_accounting())
       start_energy_accounting();

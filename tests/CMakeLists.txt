@@ -10,6 +10,7 @@ add_executable(vdem_unit_tests
   test_contact_history.cpp
   test_contact_network.cpp
   test_contact_laws.cpp
+  test_cylinder_walls.cpp
   test_material_pairs.cpp
   test_moving_walls.cpp
   test_friction.cpp
@@ -321,6 +322,15 @@ add_test(NAME scenes.periodic_chute
           -DEXPECT_CODE=0 "-DEXPECT_STDOUT=and 390 more particles.*11 VTK frames"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
 set_tests_properties(scenes.periodic_chute PROPERTIES LABELS unit TIMEOUT 300)
+
+# The example scene of a cylinder wall: 400 spheres inserted into a drum turning between two end
+# plates, run for 0.5 s; the drum's work is in the energy balance (doc/physics.md section 20).
+add_test(NAME scenes.rotating_drum
+  COMMAND ${CMAKE_COMMAND}
+          "-DCOMMAND=$<TARGET_FILE:vdem>;run;--quiet;${PROJECT_SOURCE_DIR}/data/scenes/rotating_drum.yaml;--output-dir;${CMAKE_CURRENT_BINARY_DIR}/rotating_drum"
+          -DEXPECT_CODE=0 "-DEXPECT_STDOUT=and 390 more particles.*fed in by moving wall surfaces.*51 VTK frames"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
+set_tests_properties(scenes.rotating_drum PROPERTIES LABELS unit TIMEOUT 300)
 
 # The fuzzers' dictionary lists the scene keys io/scene_yaml.cpp allows, regenerated from it
 # (tools/fuzz/make_dict.py): a key added to the loader and not to fuzz/scene.dict fails here.

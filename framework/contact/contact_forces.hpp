@@ -12,6 +12,7 @@
 #include "contact/contact_law.hpp"
 #include "contact/contact_network.hpp"
 #include "neighbor/neighbor_search.hpp"
+#include "walls/cylinder.hpp"
 #include "walls/plane.hpp"
 
 #include <algorithm>
@@ -64,18 +65,14 @@ public:
              int threads)
       : walls_(std::move(walls)), gravity_(gravity), search_(std::move(search)),
         threads_(threads < 1 ? 1 : threads) {
-    bool belts = false;
     for (const PlaneWall& w : walls_) {
       planes_.push_back({w.normal, w.normal.dot(w.point)});
       max_abs_offset_ = std::max(max_abs_offset_, std::abs(planes_.back().offset));
-      belts = belts || w.surface_velocity != Vec3::Zero();
+      moving_ = moving_ || w.surface_velocity != Vec3::Zero();
     }
-    // Only where a wall's surface moves: the contact loops test the size, not each velocity.
     // The velocity in the plane only (its normal part would move the plane itself).
-    if (belts)
-      for (const PlaneWall& w : walls_)
-        surface_velocity_.push_back(w.surface_velocity -
-                                    w.surface_velocity.dot(w.normal) * w.normal);
+    for (const PlaneWall& w : walls_)
+      surface_velocity_.push_back(w.surface_velocity - w.surface_velocity.dot(w.normal) * w.normal);
   }
   virtual ~ForceField() = default;
   ForceField(const ForceField&) = delete;
@@ -170,6 +167,18 @@ public:
   // Largest wall overlap / radius at the last evaluation; >= 1 means a centre crossed a wall.
   double deepest_wall_overlap_ratio() const { return deepest_wall_overlap_ratio_; }
   const std::vector<PlaneWall>& walls() const { return walls_; }
+  // Cylinder walls (walls/cylinder.hpp), set before the first evaluation. Wall indices (contact
+  // history keys, ContactNetwork::walls' j) run over the planes, then the cylinders.
+  void set_cylinders(std::vector<CylinderWall> cylinders) {
+    cylinders_ = std::move(cylinders);
+    for (const CylinderWall& c : cylinders_) {
+      max_abs_offset_ = std::max(max_abs_offset_, c.point.cwiseAbs().sum() + c.radius);
+      moving_ = moving_ || c.angular_velocity != 0.0;
+    }
+    clearance2_.clear();
+  }
+  const std::vector<CylinderWall>& cylinders() const { return cylinders_; }
+  std::size_t wall_count() const { return planes_.size() + cylinders_.size(); }
   const Vec3& gravity() const { return gravity_; }
 
   // Periodic boundaries (neighbor/periodic_box.hpp): pairs meet through the box's faces. The
@@ -222,6 +231,27 @@ protected:
   static double overlap(const Plane& w, const Vec3& x, double r) {
     return r + w.offset - w.normal.dot(x);
   }
+  // Wall w (planes, then cylinders) against a centre x: its overlap, its normal into the domain,
+  // and the velocity of its surface at a contact point c (only where some wall moves).
+  double wall_overlap(std::size_t w, const Vec3& x, double r) const {
+    const std::size_t np = planes_.size();
+    return w < np ? overlap(planes_[w], x, r) : cylinders_[w - np].overlap(x, r);
+  }
+  Vec3 wall_normal(std::size_t w, const Vec3& x) const {
+    const std::size_t np = planes_.size();
+    return w < np ? planes_[w].normal : cylinders_[w - np].normal(x);
+  }
+  Vec3 wall_surface_velocity(std::size_t w, const Vec3& c) const {
+    const std::size_t np = planes_.size();
+    return w < np ? surface_velocity_[w] : cylinders_[w - np].surface_velocity(c);
+  }
+  // The angular velocity of wall w's surface (a turning cylinder's), rad/s: the rolling laws
+  // take the particle's spin relative to it.
+  Vec3 wall_spin(std::size_t w) const {
+    const std::size_t np = planes_.size();
+    return w < np ? Vec3::Zero()
+                  : Vec3(cylinders_[w - np].angular_velocity * cylinders_[w - np].axis);
+  }
   // The clearance after a wall pass over particle i at x with smallest gap `gap`; the overlap
   // formula's rounding is below 1e-15 of the magnitudes in it.
   void set_clearance(std::size_t i, const Vec3& x, double r, double gap) {
@@ -231,9 +261,11 @@ protected:
   }
 
   std::vector<PlaneWall> walls_;
-  std::vector<Plane> planes_; // walls_, compact
-  // Each wall's surface velocity, in its plane; empty when every wall is at rest.
-  std::vector<Vec3> surface_velocity_;
+  std::vector<Plane> planes_;          // walls_, compact
+  std::vector<Vec3> surface_velocity_; // each plane's surface velocity, in its plane
+  std::vector<CylinderWall> cylinders_;
+  // Whether any wall's surface moves: the contact loops test this, not each velocity.
+  bool moving_ = false;
   double max_abs_offset_ = 0.0;
   Vec3 gravity_;
   std::unique_ptr<NeighborSearch> search_; // null: no pair contacts
@@ -312,8 +344,9 @@ public:
         p.contacts[i] = 0;
         if (rot)
           set_zero(p.torque[i]);
-        for (std::size_t w = 0; w < planes_.size(); ++w)
-          wall_contact<kE>(p, i, w, i * planes_.size() + w, t);
+        const std::size_t nw = wall_count();
+        for (std::size_t w = 0; w < nw; ++w)
+          wall_contact<kE>(p, i, w, i * nw + w, t);
         p.acceleration[i] = p.force[i] * p.inv_mass[i] + gravity_;
         if (rot)
           p.angular_acceleration[i] = p.torque[i] * p.inv_inertia[i];
@@ -363,8 +396,8 @@ public:
   double normal_contact_energy(const Particles& p) const override {
     double e = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i)
-      for (const Plane& w : planes_)
-        if (const double d = overlap(w, p.position[i], p.radius[i]); d > 0.0)
+      for (std::size_t w = 0; w < wall_count(); ++w)
+        if (const double d = wall_overlap(w, p.position[i], p.radius[i]); d > 0.0)
           e += wall_model_.normal.stored_energy(d, wall_pair(p, i));
     if (search_) {
       HalfList list;
@@ -387,7 +420,7 @@ public:
     // Wall contacts: the candidates with a search, else every particle slot x wall; the entry k
     // is the history's either way.
     const auto wall = [&](std::size_t i, std::size_t w, std::size_t k) {
-      const double delta = overlap(planes_[w], p.position[i], p.radius[i]);
+      const double delta = wall_overlap(w, p.position[i], p.radius[i]);
       if (!(delta > 0.0))
         return;
       out.walls.push_back(report(wall_model_, wall_geometry(p, i, w, delta),
@@ -410,9 +443,10 @@ public:
                                      stored_state(pair_history_, k), p.position[i], i, j));
         }
     } else {
+      const std::size_t nw = wall_count();
       for (std::size_t i = 0; i < p.size(); ++i)
-        for (std::size_t w = 0; w < planes_.size(); ++w)
-          wall(i, w, i * planes_.size() + w);
+        for (std::size_t w = 0; w < nw; ++w)
+          wall(i, w, i * nw + w);
     }
   }
 
@@ -525,22 +559,33 @@ private:
 
   // The geometry of particle i against wall w at overlap delta. The contact point is taken in
   // the middle of the overlap, r - delta/2 from the centre; the relative velocity is taken
-  // against the wall's surface (the plane itself stays).
+  // against the wall's surface (the wall itself stays), the rolling velocity against its spin.
   ContactGeometry wall_geometry(const Particles& p, std::size_t i, std::size_t w,
                                 double delta) const {
+    return wall_geometry_at(p, i, w, p.position[i], p.velocity[i],
+                            rotating(p) ? p.angular_velocity[i] : Vec3::Zero(), delta);
+  }
+  // The same at a centre x, velocity v and spin s (the state moved along its rates, for event
+  // tests).
+  [[gnu::always_inline]] ContactGeometry wall_geometry_at(const Particles& p, std::size_t i,
+                                                          std::size_t w, const Vec3& x,
+                                                          const Vec3& v, const Vec3& s,
+                                                          double delta) const {
     ContactGeometry g;
-    g.normal = planes_[w].normal;
+    g.normal = wall_normal(w, x);
     g.overlap = delta;
     g.lever_i = p.radius[i] - 0.5 * delta;
-    g.relative_velocity = p.velocity[i];
+    g.relative_velocity = v;
     if (rotating(p))
-      g.relative_velocity += p.angular_velocity[i].cross(-g.lever_i * g.normal);
+      g.relative_velocity += s.cross(-g.lever_i * g.normal);
     if constexpr (kTangential)
-      if (!surface_velocity_.empty()) [[unlikely]]
-        g.relative_velocity -= surface_velocity_[w];
+      if (moving_) [[unlikely]]
+        g.relative_velocity -= wall_surface_velocity(w, x - g.lever_i * g.normal);
     g.pair = wall_pair(p, i);
     if constexpr (Model::has_rolling) {
-      g.rolling_velocity = rotating(p) ? p.angular_velocity[i] : Vec3::Zero();
+      g.rolling_velocity = s;
+      if (moving_) [[unlikely]]
+        g.rolling_velocity -= wall_spin(w);
       g.rolling_inertia = 1.4 * p.mass[i] * p.radius[i] * p.radius[i];
     }
     return g;
@@ -659,7 +704,7 @@ private:
         for (std::uint32_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k)
           f(wall_slots_ + k, false, std::size_t{k}, i, std::size_t{list.neighbors[k]});
     } else {
-      const std::size_t nw = planes_.size();
+      const std::size_t nw = wall_count();
       for (std::size_t i = 0; i < p.size(); ++i)
         for (std::size_t w = 0; w < nw; ++w)
           f(i * nw + w, true, i * nw + w, i, w);
@@ -677,23 +722,10 @@ private:
     const Vec3 xi = p.position[i] + tau * p.velocity[i];
     const Vec3 vi = p.velocity[i] + tau * p.acceleration[i];
     const Vec3 wi = spin(i);
+    if (wall)
+      return wall_geometry_at(p, i, jw, xi, vi, wi,
+                              acting_overlap(wall_overlap(jw, xi, p.radius[i])));
     ContactGeometry g;
-    if (wall) {
-      const Plane& pl = planes_[jw];
-      g.normal = pl.normal;
-      g.overlap = acting_overlap(overlap(pl, xi, p.radius[i]));
-      g.lever_i = p.radius[i] - 0.5 * g.overlap;
-      g.relative_velocity = vi + wi.cross(-g.lever_i * g.normal);
-      if constexpr (kTangential)
-        if (!surface_velocity_.empty()) [[unlikely]]
-          g.relative_velocity -= surface_velocity_[jw];
-      g.pair = wall_pair(p, i);
-      if constexpr (Model::has_rolling) {
-        g.rolling_velocity = wi;
-        g.rolling_inertia = 1.4 * p.mass[i] * p.radius[i] * p.radius[i];
-      }
-      return g;
-    }
     const std::size_t j = jw;
     Vec3 d = xi - (p.position[j] + tau * p.velocity[j]);
     if (box_.any()) [[unlikely]]
@@ -803,7 +835,7 @@ private:
   // is at the limit and heading out; otherwise it sticks. Contacts no longer touching end.
   template <bool kOn = kCarries>
   requires kOn void load_frozen_history(const Particles& p) {
-    wall_slots_ = search_ ? wall_candidates_.size() : p.size() * planes_.size();
+    wall_slots_ = search_ ? wall_candidates_.size() : p.size() * wall_count();
     slots_ = wall_slots_ + (search_ ? search_->pairs().neighbors.size() : 0);
     // With a rolling law, its slots follow the tangential ones: slots_ + slot.
     const std::size_t blocks = kRolls ? 2 : 1;
@@ -993,13 +1025,26 @@ private:
     if constexpr (kE) {
       tally->add(c);
       if constexpr (kTangential)
-        if (!surface_velocity_.empty())
-          tally->boundary += c.force.dot(surface_velocity_[w]);
+        if (moving_)
+          tally->boundary += boundary_power(p, i, w, delta, c);
     }
     p.force[i] += c.force;
     if (rotating(p))
       p.torque[i] += c.torque_i;
     ++p.contacts[i];
+  }
+
+  // The power of wall w's moving surface on particle i through the contact c at overlap delta:
+  // its force times the surface's velocity at the contact point, and a rolling torque times the
+  // surface's spin (the laws dissipate against the velocities relative to the wall).
+  double boundary_power(const Particles& p, std::size_t i, std::size_t w, double delta,
+                        const ContactResult& c) const {
+    const Vec3 arm = -(p.radius[i] - 0.5 * delta) * wall_normal(w, p.position[i]);
+    double power = c.force.dot(wall_surface_velocity(w, p.position[i] + arm));
+    if constexpr (Model::has_rolling)
+      if (rotating(p))
+        power += (c.torque_i - arm.cross(c.force)).dot(wall_spin(w));
+    return power;
   }
 
   // The state a contact at entry k acts with: its history, or (frozen, or a model without
@@ -1019,19 +1064,21 @@ private:
   }
 
   // Sums in registers, stores once: this runs at every step of a particle resting on a wall.
+  // The planes and the cylinders in loops of their own, so that a scene of planes pays one size
+  // test for the cylinders.
   Vec3 wall_pass(Particles& p, std::size_t i, double& deepest) override {
     const Vec3 x = p.position[i];
     const double r = p.radius[i];
+    const std::size_t nw = wall_count(), np = planes_.size();
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     int contacts = 0;
     double gap = std::numeric_limits<double>::infinity();
-    for (std::size_t w = 0; w < planes_.size(); ++w) {
-      const double delta = overlap(planes_[w], x, r);
+    const auto wall = [&](std::size_t w, double delta) {
       gap = std::min(gap, -delta);
       if (delta > 0.0) {
         // Never frozen here (event_rk4 takes the frozen loop in evaluate): the plain law.
         State scratch{};
-        State& state = history_of(wall_history_, i * planes_.size() + w, scratch);
+        State& state = history_of(wall_history_, i * nw + w, scratch);
         const ContactResult c =
             wall_model_.template evaluate<false>(wall_geometry(p, i, w, delta), state, dt_);
         f += c.force;
@@ -1040,9 +1087,13 @@ private:
         ++contacts;
         deepest = std::max(deepest, delta / r);
       } else {
-        end_history(wall_history_, i * planes_.size() + w);
+        end_history(wall_history_, i * nw + w);
       }
-    }
+    };
+    for (std::size_t w = 0; w < np; ++w)
+      wall(w, overlap(planes_[w], x, r));
+    for (std::size_t w = np; w < nw; ++w)
+      [[unlikely]] wall(w, cylinders_[w - np].overlap(x, r));
     set_clearance(i, x, r, gap);
     p.force[i] = f;
     p.contacts[i] = contacts;
@@ -1055,10 +1106,9 @@ private:
   // Without a search, wall contact k is particle slot k / walls x wall k % walls.
   void prepare_wall_entries(const Particles& p) override {
     if constexpr (Model::has_state)
-      if (wall_history_.size() != p.size() * planes_.size())
-        wall_history_.rebind(p.size() * planes_.size(), [&](std::size_t k) {
-          return wall_contact_key(p.id[k / planes_.size()], k % planes_.size());
-        });
+      if (const std::size_t nw = wall_count(); wall_history_.size() != p.size() * nw)
+        wall_history_.rebind(p.size() * nw,
+                             [&](std::size_t k) { return wall_contact_key(p.id[k / nw], k % nw); });
   }
 
   // Brings the pair list up to date; after a rebuild, the wall candidates and both histories.
@@ -1091,7 +1141,7 @@ private:
   // The state of each wall contact (by entry) and pair-list entry at this state: kApart,
   // kActs or kClamped.
   std::uint8_t wall_state(const Particles& p, std::size_t i, std::size_t w) const {
-    const double delta = overlap(planes_[w], p.position[i], p.radius[i]);
+    const double delta = wall_overlap(w, p.position[i], p.radius[i]);
     if (!(delta > 0.0))
       return kApart;
     if (!wall_model_.normal.clamps())
@@ -1128,7 +1178,7 @@ private:
         }
     } else {
       pairs.clear();
-      const std::size_t nw = planes_.size();
+      const std::size_t nw = wall_count();
       walls.resize(p.size() * nw);
       for (std::size_t i = 0; i < p.size(); ++i)
         for (std::size_t w = 0; w < nw; ++w)
@@ -1139,7 +1189,7 @@ private:
   template <bool kE>
   void wall_contact(Particles& p, std::size_t i, std::size_t w, std::size_t entry,
                     ContactEnergy* tally) {
-    double delta = overlap(planes_[w], p.position[i], p.radius[i]);
+    double delta = wall_overlap(w, p.position[i], p.radius[i]);
     if (frozen_) {
       if (!wall_active_[entry])
         return;
@@ -1156,8 +1206,8 @@ private:
   void rebuild_wall_candidates(const Particles& p, double skin) {
     wall_candidates_.clear();
     for (std::size_t i = 0; i < p.size(); ++i)
-      for (std::size_t k = 0; k < walls_.size(); ++k)
-        if (overlap(planes_[k], p.position[i], p.radius[i]) > -skin)
+      for (std::size_t k = 0; k < wall_count(); ++k)
+        if (wall_overlap(k, p.position[i], p.radius[i]) > -skin)
           wall_candidates_.push_back(
               {static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(k)});
   }

@@ -105,6 +105,7 @@ private:
   std::optional<OutputSchedule> csv_schedule_;
   std::string csv_path_;
   std::vector<PlaneWall> walls_;
+  std::vector<CylinderWall> cylinders_;
   bool walls_written_ = false;
   long vtk_step_ = -1, csv_step_ = -1; // the step each last wrote
 };

@@ -354,15 +354,45 @@ void read_periodic(const YamlReader& r, const YAML::Node& n, Scene& s) {
   }
 }
 
+// cylinder: {point, axis, radius, side: inside | outside, name, angular_velocity}
+CylinderWall read_cylinder(const YamlReader& r, const YAML::Node& c, const std::string& key,
+                           const std::string& default_name) {
+  r.allow_keys(c, key, {"point", "axis", "radius", "side", "name", "angular_velocity"});
+  CylinderWall w;
+  w.point = r.vector3(r.child(c, key, "point"), key + ".point");
+  const Vec3 a = r.vector3(r.child(c, key, "axis"), key + ".axis");
+  if (a.cwiseAbs().maxCoeff() == 0.0)
+    r.fail(key + ".axis", "must not be the zero vector", c["axis"]);
+  w.axis = a.stableNormalized();
+  w.radius = positive(r, r.child(c, key, "radius"), key + ".radius");
+  if (!std::isfinite(w.radius))
+    r.fail(key + ".radius", "must be finite", c["radius"]);
+  const YAML::Node side = r.child(c, key, "side");
+  if (!side.IsScalar() || (side.Scalar() != "inside" && side.Scalar() != "outside"))
+    r.fail(key + ".side",
+           "must be inside (the particles are inside it: a drum, a pipe) or outside (a post)",
+           side);
+  w.inside = side.Scalar() == "inside";
+  w.name = c["name"] ? r.text(c["name"], key + ".name") : default_name;
+  if (const YAML::Node v = c["angular_velocity"]) {
+    w.angular_velocity = r.number(v, key + ".angular_velocity");
+    if (!std::isfinite(w.angular_velocity))
+      r.fail(key + ".angular_velocity", "must be finite", v);
+  }
+  return w;
+}
+
 void read_walls(const YamlReader& r, const YAML::Node& n, Scene& s) {
   if (!n.IsSequence())
-    r.fail("walls", "must be a list of {box: ...} or {plane: ...}", n);
+    r.fail("walls", "must be a list of {box: ...}, {plane: ...} or {cylinder: ...}", n);
   for (std::size_t i = 0; i < n.size(); ++i) {
     const std::string key = fmt::format("walls[{}]", i);
-    r.allow_keys(n[i], key, {"box", "plane"});
+    r.allow_keys(n[i], key, {"box", "plane", "cylinder"});
     if (n[i].size() != 1)
-      r.fail(key, "must hold exactly one of 'box' or 'plane'", n[i]);
-    if (const YAML::Node b = n[i]["box"]) {
+      r.fail(key, "must hold exactly one of 'box', 'plane' or 'cylinder'", n[i]);
+    if (const YAML::Node c = n[i]["cylinder"]) {
+      s.cylinders.push_back(read_cylinder(r, c, key + ".cylinder", key));
+    } else if (const YAML::Node b = n[i]["box"]) {
       r.allow_keys(b, key + ".box", {"min", "max"});
       const Vec3 lo = r.vector3(r.child(b, key + ".box", "min"), key + ".box.min");
       const Vec3 hi = r.vector3(r.child(b, key + ".box", "max"), key + ".box.max");
@@ -805,7 +835,8 @@ void read_insert(const YamlReader& r, const YAML::Node& n, Scene& s, const Scene
       spec.attempts = v;
     }
     try {
-      std::vector<ParticleSpec> placed = insert_particles(spec, s.particles, s.walls, s.periodic);
+      std::vector<ParticleSpec> placed =
+          insert_particles(spec, s.particles, s.walls, s.periodic, s.cylinders);
       inserted += static_cast<long>(placed.size());
       s.particles.insert(s.particles.end(), placed.begin(), placed.end());
     } catch (const InsertionError& e) {
@@ -1071,6 +1102,13 @@ void check_periodic(const Scene& s) {
                                 "plane across a periodic axis would cut the box; make the wall "
                                 "parallel to {} or the axis not periodic",
                                 shown(w.name), w.normal[a], names[a], names[a]));
+    for (const CylinderWall& c : s.cylinders)
+      if (std::abs(c.axis[a]) < 1.0 - 1e-12)
+        r.fail(key,
+               fmt::format("cylinder '{}' has an axis ({:.6g}, {:.6g}, {:.6g}) not along {}: "
+                           "it would cut the periodic box; make its axis {} or the axis not "
+                           "periodic",
+                           shown(c.name), c.axis.x(), c.axis.y(), c.axis.z(), names[a], names[a]));
     const double need = 2.0 * (2.0 * r_max + skin), length = s.periodic.length(a);
     // Far outside, wrapping would lose the position's digits (and stops at 1e6 lengths).
     for (std::size_t i = 0; i < s.particles.size(); ++i) {

@@ -25,6 +25,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
@@ -306,7 +307,8 @@ std::vector<Vec3> clip_plane_to_box(const PlaneWall& wall, const Vec3& lo, const
   return pts;
 }
 
-void VtkSeriesWriter::write_walls(const std::vector<PlaneWall>& walls, const Particles& p) {
+void VtkSeriesWriter::write_walls(const std::vector<PlaneWall>& walls, const Particles& p,
+                                  const std::vector<CylinderWall>& cylinders) {
   // The box to draw in: the particles with a margin of a few radii, reaching every wall; along
   // an axis-aligned wall's normal it stops at that wall, so the faces of a box are drawn exactly.
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max()), hi = -lo;
@@ -320,7 +322,11 @@ void VtkSeriesWriter::write_walls(const std::vector<PlaneWall>& walls, const Par
     lo = lo.cwiseMin(w.point);
     hi = hi.cwiseMax(w.point);
   }
-  if (p.size() == 0 && walls.empty())
+  for (const CylinderWall& c : cylinders) {
+    lo = lo.cwiseMin(c.point);
+    hi = hi.cwiseMax(c.point);
+  }
+  if (p.size() == 0 && walls.empty() && cylinders.empty())
     return;
   const double margin = r_max > 0.0 ? 3.0 * r_max : 1.0;
   lo.array() -= margin;
@@ -357,6 +363,32 @@ void VtkSeriesWriter::write_walls(const std::vector<PlaneWall>& walls, const Par
     index->InsertNextValue(static_cast<int>(k));
     const Vec3& u = walls[k].surface_velocity;
     surface->InsertNextTuple3(u.x(), u.y(), u.z());
+  }
+  // A cylinder along the particles' reach on its axis, from its point if none.
+  for (std::size_t k = 0; k < cylinders.size(); ++k) {
+    const CylinderWall& c = cylinders[k];
+    double a0 = 0.0, a1 = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double a = (p.position[i] - c.point).dot(c.axis);
+      a0 = std::min(a0, a);
+      a1 = std::max(a1, a);
+    }
+    a0 -= margin;
+    a1 += margin;
+    const Vec3 u = c.axis.unitOrthogonal(), v = c.axis.cross(u);
+    const auto rim = [&](int s, double a) {
+      const double phi = 2.0 * std::numbers::pi * s / kCylinderSides;
+      return Vec3(c.point + a * c.axis + c.radius * (std::cos(phi) * u + std::sin(phi) * v));
+    };
+    for (int s = 0; s < kCylinderSides; ++s) {
+      const Vec3 q[4] = {rim(s, a0), rim(s + 1, a0), rim(s + 1, a1), rim(s, a1)};
+      polys->InsertNextCell(4);
+      for (const Vec3& x : q)
+        polys->InsertCellPoint(points->InsertNextPoint(x.x(), x.y(), x.z()));
+      index->InsertNextValue(static_cast<int>(walls.size() + k));
+      const Vec3 w = c.surface_velocity(0.25 * (q[0] + q[1] + q[2] + q[3]));
+      surface->InsertNextTuple3(w.x(), w.y(), w.z());
+    }
   }
   vtkNew<vtkPolyData> data;
   data->SetPoints(points);

@@ -7,6 +7,7 @@
 #include "base/particles.hpp"
 #include "contact/contact_network.hpp"
 #include "scene/scene.hpp"
+#include "walls/cylinder.hpp"
 #include "walls/plane.hpp"
 
 #include <string>
@@ -35,8 +36,13 @@ public:
   // normal (from j or the wall to i), contact_point, overlap (m), sliding (0/1), id_i, id_j
   // (particle ids; -1 for a wall) and wall (its index; -1 for a pair).
   void write_contacts(double time, const Particles& p, const ContactNetwork& network);
-  // The walls, each a polygon: the plane clipped to the box around the walls and particles.
-  void write_walls(const std::vector<PlaneWall>& walls, const Particles& p);
+  // The walls: each plane a polygon, clipped to the box around the walls and particles; each
+  // cylinder a band of kCylinderSides quads as long as the particles reach along its axis (with a
+  // margin). Cell data: wall_index (planes, then cylinders, as in the contact network) and
+  // surface_velocity (a belt's, a turning cylinder's at the quad's centre), m/s.
+  static constexpr int kCylinderSides = 64;
+  void write_walls(const std::vector<PlaneWall>& walls, const Particles& p,
+                   const std::vector<CylinderWall>& cylinders = {});
 
   const std::string& folder() const { return folder_; }
   std::string collection_path() const;

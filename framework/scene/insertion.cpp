@@ -201,7 +201,8 @@ private:
 std::vector<ParticleSpec> insert_particles(const InsertSpec& spec,
                                            const std::vector<ParticleSpec>& existing,
                                            const std::vector<PlaneWall>& walls,
-                                           const PeriodicBox& box) {
+                                           const PeriodicBox& box,
+                                           const std::vector<CylinderWall>& cylinders) {
   const InsertRegion& g = spec.region;
   InsertionRandom random(spec.seed);
   // The radii first, so that the count of a solid fraction does not depend on placement.
@@ -315,8 +316,11 @@ std::vector<ParticleSpec> insert_particles(const InsertSpec& spec,
     bool placed = false;
     for (long attempt = 0; attempt < spec.attempts && !placed; ++attempt) {
       const Vec3 x = inside(draw_position(spec.region, r, random));
-      const bool clear = std::all_of(walls.begin(), walls.end(),
-                                     [&](const PlaneWall& w) { return w.signed_distance(x) >= r; });
+      const bool clear =
+          std::all_of(walls.begin(), walls.end(),
+                      [&](const PlaneWall& w) { return w.signed_distance(x) >= r; }) &&
+          std::all_of(cylinders.begin(), cylinders.end(),
+                      [&](const CylinderWall& c) { return c.signed_distance(x) >= r; });
       if (!clear || overlaps_any(x, r))
         continue;
       grid.add(x, r);

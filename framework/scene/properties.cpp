@@ -39,13 +39,15 @@ bool scene_has_pair_contacts(const Scene& scene) {
 }
 
 bool scene_has_contacts(const Scene& scene) {
-  return !scene.walls.empty() || scene_has_pair_contacts(scene);
+  return !scene.walls.empty() || !scene.cylinders.empty() || scene_has_pair_contacts(scene);
 }
 
 bool scene_has_moving_surfaces(const Scene& scene) {
   return scene.contact.tangential.law != TangentialLaw::None &&
-         std::any_of(scene.walls.begin(), scene.walls.end(),
-                     [](const PlaneWall& w) { return w.surface_velocity != Vec3::Zero(); });
+         (std::any_of(scene.walls.begin(), scene.walls.end(),
+                      [](const PlaneWall& w) { return w.surface_velocity != Vec3::Zero(); }) ||
+          std::any_of(scene.cylinders.begin(), scene.cylinders.end(),
+                      [](const CylinderWall& c) { return c.angular_velocity != 0.0; }));
 }
 
 NeighborMethod resolve_neighbor_method(const Scene& scene) {
@@ -123,6 +125,11 @@ FallBound::FallBound(const Scene& scene) {
         consider({a, b, c});
     }
   }
+  // A drum or pipe across gravity bounds the fall by itself: down . x <= down . c + R - r. (Any
+  // bound is an upper bound on the drop; the least of them is taken.)
+  for (const CylinderWall& c : scene.cylinders)
+    if (c.inside && std::abs(c.axis.dot(down_)) < 1e-12)
+      bases_.push_back({down_.dot(c.point) + c.radius, -1.0});
 }
 
 double FallBound::drop(const Vec3& x0, double r) const {
@@ -164,6 +171,8 @@ double belt_speed(const Scene& scene) {
   double u = 0.0;
   for (const PlaneWall& w : scene.walls)
     u = std::max(u, w.surface_velocity.norm());
+  for (const CylinderWall& c : scene.cylinders)
+    u = std::max(u, std::abs(c.angular_velocity) * c.radius);
   return u;
 }
 } // namespace
@@ -193,7 +202,8 @@ std::vector<LimitingContact> limiting_contacts(const Scene& scene) {
   if (scene.particles.empty())
     return out;
   const Particles p = make_particles(scene);
-  const bool walls = !scene.walls.empty(), pairs = scene_has_pair_contacts(scene);
+  const bool walls = !scene.walls.empty() || !scene.cylinders.empty(),
+             pairs = scene_has_pair_contacts(scene);
   const FallBound fall(scene);
   double fastest = 0.0; // any two particles can meet at the sum of their speeds
   std::vector<std::size_t> lightest(scene.materials.size(), p.size()); // by material

@@ -7,6 +7,7 @@
 #include "forces/uniform_gas.hpp"
 #include "integrators/integrators.hpp"
 #include "neighbor/neighbor_search.hpp"
+#include "walls/cylinder.hpp"
 #include "walls/plane.hpp"
 
 #include <cmath>
@@ -166,6 +167,7 @@ struct Scene {
   std::vector<Material> materials;
   ContactSpec contact;
   std::vector<PlaneWall> walls;
+  std::vector<CylinderWall> cylinders; // cylinder walls; their indices follow the planes'
   // Periodic boundaries along any of x, y, z (neighbor/periodic_box.hpp); none by default.
   PeriodicBox periodic;
   std::vector<ParticleSpec> particles;

@@ -70,6 +70,18 @@ void check_initial_overlaps(const Scene& s) {
              fmt::format("overlaps wall '{}' at start by {:.6g} m (distance {} < radius {}); {}",
                          shown(w.name), p.radius - d, d, p.radius, kAllowOverlap));
     }
+    for (const CylinderWall& w : s.cylinders) {
+      const double d = w.signed_distance(p.position);
+      if (d < 0.0)
+        fail(s, key,
+             fmt::format("centre is {} the cylinder '{}' (distance {:.6g} m on the wrong side)",
+                         w.inside ? "outside" : "inside", shown(w.name), -d));
+      if (d < p.radius && !allow)
+        fail(
+            s, key,
+            fmt::format("overlaps cylinder '{}' at start by {:.6g} m (distance {} < radius {}); {}",
+                        shown(w.name), p.radius - d, d, p.radius, kAllowOverlap));
+    }
   }
   if (allow || !scene_has_pair_contacts(s))
     return; // particles that never meet may start anywhere

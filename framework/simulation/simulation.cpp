@@ -31,6 +31,8 @@ std::unique_ptr<ForceField> make_force_field(const Scene& scene, double dt) {
         std::move(models.pair), std::move(models.wall), scene.walls, scene.gravity,
         make_neighbor_search(resolve_neighbor_method(scene), resolve_skin(scene)),
         resolve_threads(scene), dt);
+    if (!scene.cylinders.empty())
+      forces->set_cylinders(scene.cylinders);
     if (scene.periodic.any())
       forces->set_periodic(scene.periodic);
     return forces;

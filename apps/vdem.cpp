@@ -130,15 +130,19 @@ void print_energy(const EnergyBalance& start, const EnergyBalance& end) {
   fmt::print("  dissipated normal {:.9g} + tangential {:.9g} + sliding {:.9g} + rolling {:.9g} + "
              "stiffness {:.9g} = {:.9g}\n",
              end.normal, end.tangential, end.sliding, end.rolling, end.stiffness, end.dissipated());
+  if (end.removed != 0.0)
+    fmt::print("  taken out by outlets {:.9g}\n", end.removed);
   if (end.boundary_work != 0.0) {
     fmt::print("  fed in by moving wall surfaces {:.9g}\n", end.boundary_work);
-    fmt::print("  balance   end + dissipated - start - fed in = {:.3g} J ({:.3g} of the initial "
+    fmt::print("  balance   end + dissipated{} - start - fed in = {:.3g} J ({:.3g} of the initial "
                "energy)\n",
-               end.error(), end.error() / std::abs(end.initial));
+               end.removed != 0.0 ? " + taken out" : "", end.error(),
+               end.error() / std::abs(end.initial));
     return;
   }
-  fmt::print("  balance   end + dissipated - start = {:.3g} J ({:.3g} of the initial energy)\n",
-             end.error(), end.error() / std::abs(end.initial));
+  fmt::print("  balance   end + dissipated{} - start = {:.3g} J ({:.3g} of the initial energy)\n",
+             end.removed != 0.0 ? " + taken out" : "", end.error(),
+             end.error() / std::abs(end.initial));
 }
 
 template <class Engine> void print_summary(const Engine& e, double seconds) {
@@ -151,6 +155,9 @@ template <class Engine> void print_summary(const Engine& e, double seconds) {
                p.velocity[i].y(), p.velocity[i].z());
   if (p.size() > 10)
     fmt::print("  ... and {} more particles\n", p.size() - 10);
+  for (std::size_t k = 0; k < e.outlets().size(); ++k)
+    fmt::print("  outlet '{}': {} particles, {:.9g} kg left\n", e.outlets()[k].name,
+               e.outlet_tallies()[k].count, e.outlet_tallies()[k].mass);
   if constexpr (requires { e.integrator().unlocated_switches; })
     if (const long n = e.integrator().unlocated_switches; n > 0)
       fmt::print("warning: event_rk4 took the rest of {} step{} without locating a contact's "
@@ -397,6 +404,8 @@ int run_scene(const std::string& file, const std::optional<std::string>& output_
         try {
           engine.run(scene.end_time, [&](const auto& e) {
             outputs.observe(e.steps(), e.time(), e.particles(), &e.forces());
+            if (!e.outlets().empty()) [[unlikely]]
+              outputs.observe_outflow(e.outflow(), e.outlets());
             if (checkpoint && checkpoint_schedule->due(e.steps(), e.time())) {
               write_checkpoint_of(e);
               last_checkpoint = e.steps();

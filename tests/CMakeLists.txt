@@ -26,6 +26,7 @@ add_executable(vdem_unit_tests
   test_insertion.cpp
   test_integrators.cpp
   test_neighbor.cpp
+  test_outlets.cpp
   test_probes.cpp
   test_progress.cpp
   test_registry.cpp
@@ -331,6 +332,15 @@ add_test(NAME scenes.rotating_drum
           -DEXPECT_CODE=0 "-DEXPECT_STDOUT=and 390 more particles.*fed in by moving wall surfaces.*51 VTK frames"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
 set_tests_properties(scenes.rotating_drum PROPERTIES LABELS unit TIMEOUT 300)
+
+# The example scene of an outlet: 800 spheres poured into a silo whose floor plate has an
+# orifice; those that fall through leave through the outlet below, each a row of discharge.csv
+# (doc/physics.md section 21).
+add_test(NAME scenes.silo
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/silo_scene.py
+          $<TARGET_FILE:vdem> ${PROJECT_SOURCE_DIR}/data/scenes/silo.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/silo)
+set_tests_properties(scenes.silo PROPERTIES LABELS unit TIMEOUT 300)
 
 # The fuzzers' dictionary lists the scene keys io/scene_yaml.cpp allows, regenerated from it
 # (tools/fuzz/make_dict.py): a key added to the loader and not to fuzz/scene.dict fails here.

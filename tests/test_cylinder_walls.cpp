@@ -144,9 +144,6 @@ TEST_P(CylinderBounce, IsTheBounceOnThePlaneTangentToIt) {
     const Sample &a = cyl.steps[k], &b = plane.steps[k];
     const double h = (a.x - kBase).dot(kUp);
     dh = std::max(dh, std::abs(h - (b.x - kBase).dot(kUp)));
-    if (std::abs((a.v - b.v).dot(kUp)) > dv)
-      std::printf("DBG %zu %.3g h=%.17g hp=%.17g v=%.17g\n", k, std::abs((a.v - b.v).dot(kUp)), h,
-                  (b.x - kBase).dot(kUp), a.v.dot(kUp));
     dv = std::max(dv, std::abs((a.v - b.v).dot(kUp)));
     off = std::max(off, (a.x - kBase - h * kUp).norm());
     lowest = std::min(lowest, h);
@@ -415,6 +412,8 @@ TEST(CylinderYaml, BadCylindersAreRefusedWithTheirKey) {
                       "post}}}}",
                       vec(kBase), vec(kAxis)),
           ok, "", "particles[0].position: overlaps cylinder 'post' at start");
+  refused("{plane: {point: [0, 0, 0], normal: [0, 0, 1], opening: -0.1}}", ok, "",
+          "walls[0].plane.opening: must be > 0");
   refused("{cylinder: {point: [0, 0, 0], axis: [0, 0, 1], radius: 1, side: inside, name: pipe}}",
           particle(Vec3(0, 0, 0.5), Vec3::Zero()), "periodic: {x: [-1, 1]}\n",
           "periodic.x: cylinder 'pipe' has an axis (0, 0, 1) not along x");
@@ -457,6 +456,105 @@ TEST(CylinderVtk, ACylinderIsDrawnAsABandOfQuadsWithItsSurfaceVelocity) {
                 2.0 * 0.5 * std::cos(kPi / VtkSeriesWriter::kCylinderSides), 1e-12);
     EXPECT_NEAR(u[0], 0.0, 1e-15);
   }
+  std::filesystem::remove_all(dir);
+}
+
+} // namespace
+
+namespace {
+
+// A plate: a plane with a circular opening (PlaneWall::opening), two-sided. Its distance and
+// normal are continuous across the rim (the face's |h| and +-n meet the rim's as rho -> a), and
+// it holds on either side.
+TEST(Plate, DistanceAndNormalAreContinuousAcrossTheRim) {
+  PlaneWall w{Vec3(0.1, 0.2, 0.3), kUp, "plate"};
+  w.opening = 0.02;
+  for (const double h : {0.003, -0.004}) {
+    const Vec3 out = w.point + 0.02 * kSide + h * kUp;
+    const Vec3 in = w.point + (0.02 - 1e-9) * kSide + h * kUp;
+    EXPECT_NEAR(w.distance(out), std::abs(h), 1e-15);
+    EXPECT_NEAR(w.distance(in), std::abs(h), 1e-12);
+    EXPECT_LT((w.normal_at(out) - w.normal_at(in)).norm(), 1e-6);
+    EXPECT_LT((w.normal_at(out) - (h > 0 ? kUp : Vec3(-kUp))).norm(), 1e-15);
+  }
+  // Inside the opening, the rim: a centre on the plate's plane at rho from the opening's centre
+  // is a - rho from it, pushed toward the axis.
+  const Vec3 x = w.point + 0.015 * kAxis;
+  EXPECT_NEAR(w.distance(x), 0.005, 1e-15);
+  EXPECT_LT((w.normal_at(x) + kAxis).norm(), 1e-12);
+}
+
+// On the plate's face, away from the opening, a sphere bounces as on the plane (to the rounding
+// of |h| against the plane's formula: limits as for the cylinders'); through an opening wider than
+// it, it falls freely and touches nothing; thrown up at the plate from below, it bounces back.
+TEST(Plate, BouncesOnItsFaceFallsThroughItsOpeningAndHoldsFromBelow) {
+  const auto plate = [](double opening) {
+    return fmt::format("{{plane: {{point: {}, normal: {}, opening: {}}}}}", vec(kBase), vec(kUp),
+                       opening);
+  };
+  const Vec3 above = kBase + 0.03 * kSide + 0.02 * kUp; // over the face, 0.03 m from the centre
+  const std::string p = particle(above, Vec3::Zero());
+  const Trace on_plane =
+      run(scene_text(wall_text("plane"), kLinear, p, "velocity_verlet", 0.25, -kG * kUp), "p.yaml");
+  const Trace on_plate =
+      run(scene_text(plate(0.02), kLinear, p, "velocity_verlet", 0.25, -kG * kUp), "q.yaml");
+  ASSERT_EQ(on_plane.steps.size(), on_plate.steps.size());
+  double dh = 0.0, lowest = 1.0;
+  for (std::size_t k = 0; k < on_plate.steps.size(); ++k) {
+    const double h = (on_plate.steps[k].x - kBase).dot(kUp);
+    dh = std::max(dh, std::abs(h - (on_plane.steps[k].x - kBase).dot(kUp)));
+    lowest = std::min(lowest, h);
+  }
+  EXPECT_LT(lowest, kRadius);
+  EXPECT_LT(dh, 1e-12);
+  // Through the middle of a 0.02 m opening: a free fall, h = 0.02 - g t^2 / 2, to the rounding of
+  // 2e5 steps of positions of 0.2 m (measured 3.5e-13 m).
+  const Trace through =
+      run(scene_text(plate(0.02), kLinear, particle(kBase + 0.02 * kUp, Vec3::Zero()),
+                     "velocity_verlet", 0.2, -kG * kUp),
+          "through.yaml");
+  double fall = 0.0;
+  for (std::size_t k = 0; k < through.steps.size(); ++k) {
+    const double t = static_cast<double>(k + 1) * 1.0e-6;
+    fall =
+        std::max(fall, std::abs((through.steps[k].x - kBase).dot(kUp) - (0.02 - 0.5 * kG * t * t)));
+  }
+  EXPECT_LT((through.steps.back().x - kBase).dot(kUp), -0.1); // well below the plate
+  EXPECT_LT(fall, 1e-12);
+  // From below at 0.5 m/s, no gravity: back down at e_n of it (the linear law's restitution,
+  // within velocity Verlet's error at dt = 0.09 of the collision time: measured 1.0e-3 of it).
+  const Trace below = run(scene_text(plate(0.02), "{k_n: 1.0e5, e_n: 0.8}",
+                                     particle(kBase + 0.03 * kSide - 0.01 * kUp, 0.5 * kUp),
+                                     "velocity_verlet", 0.05, Vec3::Zero()),
+                          "below.yaml");
+  EXPECT_NEAR(below.steps.back().v.dot(kUp), -0.4, 3e-3 * 0.4);
+  EXPECT_LT((below.steps.back().x - kBase).dot(kUp), -0.01);
+}
+
+// walls.vtp draws a plate as quads around its opening, none over it.
+TEST(Plate, IsDrawnAroundItsOpening) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "vdem_test_plate_vtk";
+  std::filesystem::remove_all(dir);
+  VtkSeriesWriter w(dir.string(), VtkEncoding::Ascii);
+  Particles p;
+  p.add(Vec3(0.0, 0.0, 0.5), Vec3::Zero(), 0.1, 1000.0, 0, 0);
+  p.add(Vec3(1.0, 1.0, 0.5), Vec3::Zero(), 0.1, 1000.0, 0, 1);
+  p.add(Vec3(-1.0, -1.0, 0.5), Vec3::Zero(), 0.1, 1000.0, 0, 2);
+  PlaneWall plate{Vec3::Zero(), Vec3::UnitZ(), "floor"};
+  plate.opening = 0.3;
+  w.write_walls({plate}, p);
+  const auto data = test::read_vtp(dir / VtkSeriesWriter::kWallsFile);
+  ASSERT_EQ(data->GetNumberOfCells(), VtkSeriesWriter::kCylinderSides);
+  double inner = 1e9, outer = 0.0;
+  for (vtkIdType k = 0; k < data->GetNumberOfPoints(); ++k) {
+    double x[3];
+    data->GetPoint(k, x);
+    EXPECT_NEAR(x[2], 0.0, 1e-12);
+    inner = std::min(inner, std::hypot(x[0], x[1]));
+    outer = std::max(outer, std::hypot(x[0], x[1]));
+  }
+  EXPECT_NEAR(inner, 0.3, 1e-12);
+  EXPECT_GT(outer, 1.0);
   std::filesystem::remove_all(dir);
 }
 

@@ -79,6 +79,19 @@ struct Particles {
       add_rotation_of(size() - 1);
   }
 
+  // Keeps the particles whose keep[i] is true, in their order (an outlet took the others).
+  void keep_only(const std::vector<char>& keep) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < size(); ++i) {
+      if (!keep[i])
+        continue;
+      if (n != i)
+        move_slot(i, n);
+      ++n;
+    }
+    resize(n);
+  }
+
   // Gives every particle a rotational state (at rest), from then on carried by add().
   void enable_rotation() {
     if (rotating_)
@@ -90,6 +103,47 @@ struct Particles {
   }
 
 private:
+  // Slot i's particle into slot j (j < i), every array it has.
+  void move_slot(std::size_t i, std::size_t j) {
+    position[j] = position[i];
+    velocity[j] = velocity[i];
+    acceleration[j] = acceleration[i];
+    force[j] = force[i];
+    radius[j] = radius[i];
+    mass[j] = mass[i];
+    inv_mass[j] = inv_mass[i];
+    material[j] = material[i];
+    id[j] = id[i];
+    contacts[j] = contacts[i];
+    if (!image.empty())
+      image[j] = image[i];
+    if (rotating_) {
+      angular_velocity[j] = angular_velocity[i];
+      angular_acceleration[j] = angular_acceleration[i];
+      torque[j] = torque[i];
+      inv_inertia[j] = inv_inertia[i];
+    }
+  }
+  void resize(std::size_t n) {
+    position.resize(n);
+    velocity.resize(n);
+    acceleration.resize(n);
+    force.resize(n);
+    radius.resize(n);
+    mass.resize(n);
+    inv_mass.resize(n);
+    material.resize(n);
+    id.resize(n);
+    contacts.resize(n);
+    if (!image.empty())
+      image.resize(n);
+    if (rotating_) {
+      angular_velocity.resize(n);
+      angular_acceleration.resize(n);
+      torque.resize(n);
+      inv_inertia.resize(n);
+    }
+  }
   void add_rotation_of(std::size_t i) {
     angular_velocity.push_back(Vec3::Zero());
     angular_acceleration.push_back(Vec3::Zero());

@@ -69,6 +69,9 @@ public:
       planes_.push_back({w.normal, w.normal.dot(w.point)});
       max_abs_offset_ = std::max(max_abs_offset_, std::abs(planes_.back().offset));
       moving_ = moving_ || w.surface_velocity != Vec3::Zero();
+      plates_ = plates_ || w.opening > 0.0;
+      if (w.opening > 0.0) // a plate's distance rounds with its point and opening
+        max_abs_offset_ = std::max(max_abs_offset_, w.point.cwiseAbs().sum() + w.opening);
     }
     // The velocity in the plane only (its normal part would move the plane itself).
     for (const PlaneWall& w : walls_)
@@ -206,6 +209,12 @@ public:
                                                           : std::vector<Vec3>{};
   }
   const NeighborSearch* search() const { return search_.get(); }
+  // After particles left the run (an outlet; Particles::keep_only): the slots moved, so the
+  // lists, the wall candidates and both histories are rebuilt at once for the particles as they
+  // now stand (a contact network or an event_rk4 step may read them before any evaluation),
+  // each history state following its contact by key; the fused pass's clearances are measured
+  // again.
+  virtual void particles_removed(Particles& p) = 0;
   int threads() const { return threads_; }
 
 protected:
@@ -235,11 +244,19 @@ protected:
   // and the velocity of its surface at a contact point c (only where some wall moves).
   double wall_overlap(std::size_t w, const Vec3& x, double r) const {
     const std::size_t np = planes_.size();
-    return w < np ? overlap(planes_[w], x, r) : cylinders_[w - np].overlap(x, r);
+    if (w < np)
+      return plates_ ? plane_overlap(w, x, r) : overlap(planes_[w], x, r);
+    return cylinders_[w - np].overlap(x, r);
   }
   Vec3 wall_normal(std::size_t w, const Vec3& x) const {
     const std::size_t np = planes_.size();
-    return w < np ? planes_[w].normal : cylinders_[w - np].normal(x);
+    if (w < np)
+      return plates_ && walls_[w].opening > 0.0 ? walls_[w].normal_at(x) : planes_[w].normal;
+    return cylinders_[w - np].normal(x);
+  }
+  // A plane's overlap where some plane is a plate (has an opening).
+  double plane_overlap(std::size_t w, const Vec3& x, double r) const {
+    return walls_[w].opening > 0.0 ? walls_[w].overlap(x, r) : overlap(planes_[w], x, r);
   }
   Vec3 wall_surface_velocity(std::size_t w, const Vec3& c) const {
     const std::size_t np = planes_.size();
@@ -266,6 +283,7 @@ protected:
   std::vector<CylinderWall> cylinders_;
   // Whether any wall's surface moves: the contact loops test this, not each velocity.
   bool moving_ = false;
+  bool plates_ = false; // whether any plane has an opening (PlaneWall::opening)
   double max_abs_offset_ = 0.0;
   Vec3 gravity_;
   std::unique_ptr<NeighborSearch> search_; // null: no pair contacts
@@ -1090,8 +1108,12 @@ private:
         end_history(wall_history_, i * nw + w);
       }
     };
-    for (std::size_t w = 0; w < np; ++w)
-      wall(w, overlap(planes_[w], x, r));
+    if (plates_) [[unlikely]]
+      for (std::size_t w = 0; w < np; ++w)
+        wall(w, plane_overlap(w, x, r));
+    else
+      for (std::size_t w = 0; w < np; ++w)
+        wall(w, overlap(planes_[w], x, r));
     for (std::size_t w = np; w < nw; ++w)
       [[unlikely]] wall(w, cylinders_[w - np].overlap(x, r));
     set_clearance(i, x, r, gap);
@@ -1103,6 +1125,19 @@ private:
     }
     return f * p.inv_mass[i] + gravity_;
   }
+  void particles_removed(Particles& p) override {
+    if (search_) {
+      search_->invalidate();
+      if (box_.any())
+        refresh_lists_wrapping(p);
+      else
+        refresh_lists(p);
+    } else {
+      prepare_wall_entries(p);
+    }
+    clearance2_.clear();
+  }
+
   // Without a search, wall contact k is particle slot k / walls x wall k % walls.
   void prepare_wall_entries(const Particles& p) override {
     if constexpr (Model::has_state)

@@ -79,6 +79,21 @@ public:
                    [&](std::size_t i) { p.acceleration[i] += acceleration(i, p.velocity[i]); });
   }
 
+  // Keeps the coefficients of the particles whose keep[i] is true, as Particles::keep_only does.
+  void keep_only(const std::vector<char>& keep) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < keep.size(); ++i)
+      if (keep[i]) {
+        stokes_rate_[n] = stokes_rate_[i];
+        reynolds_per_speed_[n] = reynolds_per_speed_[i];
+        buoyancy_[n] = buoyancy_[i];
+        ++n;
+      }
+    stokes_rate_.resize(n);
+    reynolds_per_speed_.resize(n);
+    buoyancy_.resize(n);
+  }
+
 private:
   Vec3 velocity_;
   std::vector<double> stokes_rate_;        // 3 pi mu d / m, 1/s

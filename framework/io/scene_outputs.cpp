@@ -45,6 +45,15 @@ std::string csv_path_of(const Scene& s, const std::optional<std::string>& output
   return f.string();
 }
 
+std::string discharge_path_of(const Scene& s, const std::optional<std::string>& output_dir) {
+  if (!s.outputs.discharge_csv)
+    return "";
+  fs::path f = s.outputs.discharge_csv->file;
+  if (output_dir)
+    f = fs::path(*output_dir) / f.filename();
+  return f.string();
+}
+
 } // namespace
 
 SceneOutputs::SceneOutputs(const Scene& scene, double dt,
@@ -84,6 +93,18 @@ SceneOutputs::SceneOutputs(const Scene& scene, double dt,
     csv_schedule_.emplace(c->cadence, dt);
     if (resume)
       csv_schedule_->set_next_time(resume->csv_next_time);
+  }
+  if (scene.outputs.discharge_csv) {
+    discharge_path_ = discharge_path_of(scene, output_dir);
+    const fs::path f = fs::weakly_canonical(fs::absolute(discharge_path_));
+    if ((v && written_by_vtk_series(f, vtk_folder)) ||
+        (c && f == fs::weakly_canonical(fs::absolute(csv_path_))))
+      throw InputError(scene.source, "outputs.discharge_csv.file",
+                       fmt::format("'{}' is written by another output: give the discharge "
+                                   "another name",
+                                   discharge_path_));
+    discharge_ = std::make_unique<AtomicFile>(discharge_path_);
+    discharge_->print("time,outlet,id,radius,mass,x,y,z,vx,vy,vz\n");
   }
 }
 
@@ -128,6 +149,19 @@ void SceneOutputs::observe(long step, double time, const Particles& p, const For
   }
 }
 
+void SceneOutputs::observe_outflow(const std::vector<OutflowEvent>& outflow,
+                                   const std::vector<Outlet>& outlets) {
+  if (!discharge_)
+    return;
+  for (; discharged_ < outflow.size(); ++discharged_) {
+    const OutflowEvent& e = outflow[discharged_];
+    discharge_->print(
+        "{:.17g},{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", e.time,
+        outlets[static_cast<std::size_t>(e.outlet)].name, e.id, e.radius, e.mass, e.position.x(),
+        e.position.y(), e.position.z(), e.velocity.x(), e.velocity.y(), e.velocity.z());
+  }
+}
+
 void SceneOutputs::write_last(long step, double time, const Particles& p,
                               const ForceField* forces) {
   if (vtk_ && vtk_step_ != step) {
@@ -156,6 +190,10 @@ void SceneOutputs::check_not_an_output(const Scene& scene,
 void SceneOutputs::finish() {
   if (csv_)
     csv_->close();
+  if (discharge_) {
+    discharge_->commit();
+    discharge_.reset();
+  }
 }
 
 std::string SceneOutputs::describe() const {
@@ -167,6 +205,8 @@ std::string SceneOutputs::describe() const {
     s += fmt::format("contact network: {}\n", contacts_->collection_path());
   if (csv_)
     s += fmt::format("trajectory: {}\n", csv_path_);
+  if (discharge_)
+    s += fmt::format("discharge: {}\n", discharge_path_);
   return s;
 }
 

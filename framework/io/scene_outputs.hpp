@@ -2,6 +2,7 @@
 // The outputs a scene declares (VTK series, trajectory CSV), driven at their cadences by an
 // observer of the run. A scene without outputs builds none of this.
 #include "base/time_reached.hpp"
+#include "io/atomic_file.hpp"
 #include "io/trajectory_csv.hpp"
 #include "io/vtk_output.hpp"
 #include "scene/scene.hpp"
@@ -78,6 +79,11 @@ public:
   // one (outputs.vtk.contacts; std::logic_error without it); nothing else reads it.
   void observe(long step, double time, const Particles& p, const ForceField* forces = nullptr);
 
+  // The particles that left through outlets since the last call (outflow: every one so far, in
+  // order, as Engine::outflow() holds them), written to outputs.discharge_csv.
+  void observe_outflow(const std::vector<OutflowEvent>& outflow,
+                       const std::vector<Outlet>& outlets);
+
   // An interrupted run's last state: written by each output that has not written this step.
   void write_last(long step, double time, const Particles& p, const ForceField* forces = nullptr);
 
@@ -104,6 +110,9 @@ private:
   std::unique_ptr<TrajectoryCsvWriter> csv_;
   std::optional<OutputSchedule> csv_schedule_;
   std::string csv_path_;
+  std::unique_ptr<AtomicFile> discharge_; // outputs.discharge_csv
+  std::string discharge_path_;
+  std::size_t discharged_ = 0; // the outflow events written so far
   std::vector<PlaneWall> walls_;
   std::vector<CylinderWall> cylinders_;
   bool walls_written_ = false;

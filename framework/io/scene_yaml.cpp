@@ -403,7 +403,7 @@ void read_walls(const YamlReader& r, const YAML::Node& n, Scene& s) {
     } else {
       const YAML::Node p = n[i]["plane"];
       const std::string pk = key + ".plane";
-      r.allow_keys(p, pk, {"point", "normal", "name", "surface_velocity"});
+      r.allow_keys(p, pk, {"point", "normal", "name", "surface_velocity", "opening"});
       PlaneWall w;
       w.point = r.vector3(r.child(p, pk, "point"), pk + ".point");
       const Vec3 nrm = r.vector3(r.child(p, pk, "normal"), pk + ".normal");
@@ -424,6 +424,11 @@ void read_walls(const YamlReader& r, const YAML::Node& n, Scene& s) {
                              u.dot(w.normal)),
                  v);
         w.surface_velocity = u - u.dot(w.normal) * w.normal;
+      }
+      if (const YAML::Node o = p["opening"]) {
+        w.opening = positive(r, o, pk + ".opening");
+        if (!std::isfinite(w.opening))
+          r.fail(pk + ".opening", "must be finite", o);
       }
       s.walls.push_back(w);
     }
@@ -881,8 +886,68 @@ Cadence read_cadence(const YamlReader& r, const YAML::Node& n, const std::string
   return c;
 }
 
+// outlets: [{name, region: {box | cylinder | half_space: {point, normal}}}]
+void read_outlets(const YamlReader& r, const YAML::Node& n, Scene& s) {
+  if (!n.IsSequence() || n.size() == 0)
+    r.fail("outlets", "must be a non-empty list of {name, region}", n);
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string key = fmt::format("outlets[{}]", i);
+    r.allow_keys(n[i], key, {"name", "region"});
+    Outlet o;
+    o.name = n[i]["name"] ? r.text(n[i]["name"], key + ".name") : key;
+    if (o.name.empty())
+      r.fail(key + ".name", "must not be empty", n[i]["name"]);
+    if (o.name.find_first_of(",\"\n\r") != std::string::npos)
+      r.fail(key + ".name",
+             "must not hold a comma, a quote or a line break (it is a field of discharge_csv)",
+             n[i]["name"]);
+    for (const Outlet& other : s.outlets)
+      if (other.name == o.name)
+        r.fail(key + ".name", fmt::format("'{}' names another outlet too", shown(o.name)),
+               n[i]["name"]);
+    const std::string rk = key + ".region";
+    const YAML::Node g = r.child(n[i], key, "region");
+    if (!g.IsMap() || g.size() != 1)
+      r.fail(rk, "must hold exactly one of box, cylinder or half_space", g);
+    if (const YAML::Node h = g["half_space"]) {
+      r.allow_keys(g, rk, {"half_space"});
+      const std::string hk = rk + ".half_space";
+      r.allow_keys(h, hk, {"point", "normal"});
+      o.region.kind = OutletRegion::Kind::HalfSpace;
+      o.region.point = r.vector3(r.child(h, hk, "point"), hk + ".point");
+      const Vec3 nrm = r.vector3(r.child(h, hk, "normal"), hk + ".normal");
+      if (nrm.cwiseAbs().maxCoeff() == 0.0)
+        r.fail(hk + ".normal", "must not be the zero vector", h["normal"]);
+      o.region.normal = nrm.stableNormalized();
+    } else {
+      const InsertRegion b = read_region(r, g, rk);
+      if (b.kind == InsertRegion::Kind::Box) {
+        o.region.kind = OutletRegion::Kind::Box;
+        o.region.min = b.min;
+        o.region.max = b.max;
+      } else {
+        o.region.kind = OutletRegion::Kind::Cylinder;
+        o.region.base = b.base;
+        o.region.axis = b.axis;
+        o.region.radius = b.radius;
+        o.region.length = b.length;
+      }
+    }
+    s.outlets.push_back(o);
+  }
+}
+
 void read_outputs(const YamlReader& r, const YAML::Node& n, Scene& s) {
-  r.allow_keys(n, "outputs", {"vtk", "trajectory_csv"});
+  r.allow_keys(n, "outputs", {"vtk", "trajectory_csv", "discharge_csv"});
+  if (const YAML::Node c = n["discharge_csv"]) {
+    const std::string key = "outputs.discharge_csv";
+    r.allow_keys(c, key, {"file"});
+    DischargeCsvOutput out;
+    out.file = r.text(r.child(c, key, "file"), key + ".file");
+    if (out.file.empty())
+      r.fail(key + ".file", "must not be empty", c["file"]);
+    s.outputs.discharge_csv = out;
+  }
   if (const YAML::Node v = n["vtk"]) {
     const std::string key = "outputs.vtk";
     r.allow_keys(v, key, {"folder", "every_steps", "every_time", "format", "contacts"});
@@ -999,10 +1064,26 @@ void fill_fingerprint(const YAML::Node& root, Scene& s) {
 
 Scene read_scene(const YamlReader& r, const YAML::Node& root, const SceneLimits& limits) {
   r.allow_keys(root, "",
-               {"gravity", "materials", "contact", "walls", "particles", "insert", "gas",
-                "integrator", "time_step", "end_time", "outputs", "checkpoint", "neighbor_search",
-                "threads", "allow_initial_overlap", "allow_initial_wall_overlap", "stability_check",
-                "energy", "periodic"});
+               {"gravity",
+                "materials",
+                "contact",
+                "walls",
+                "particles",
+                "insert",
+                "gas",
+                "integrator",
+                "time_step",
+                "end_time",
+                "outputs",
+                "checkpoint",
+                "neighbor_search",
+                "threads",
+                "allow_initial_overlap",
+                "allow_initial_wall_overlap",
+                "stability_check",
+                "energy",
+                "periodic",
+                "outlets"});
   Scene s;
   s.source = r.file();
   if (root["gravity"])
@@ -1070,10 +1151,29 @@ Scene read_scene(const YamlReader& r, const YAML::Node& root, const SceneLimits&
   s.integrator = *kind;
   read_time_step(r, r.child(root, "", "time_step"), s);
   s.end_time = positive(r, r.child(root, "", "end_time"), "end_time");
+  if (root["outlets"])
+    read_outlets(r, root["outlets"], s);
   if (root["outputs"])
     read_outputs(r, root["outputs"], s);
+  // A particle that starts in an outlet would leave at the first step: a region drawn the wrong
+  // way round, most likely (a half-space's normal points into what it takes).
+  for (std::size_t i = 0; i < s.particles.size(); ++i)
+    for (const Outlet& o : s.outlets)
+      if (o.region.contains(s.particles[i].position))
+        r.fail(fmt::format("particles[{}].position", i),
+               fmt::format("starts inside outlet '{}', which would take it out at the first step "
+                           "(a half-space holds the side its normal points to)",
+                           shown(o.name)));
+  if (s.outputs.discharge_csv && s.outlets.empty())
+    r.fail("outputs.discharge_csv", "the scene has no outlets: nothing can leave it",
+           root["outputs"]["discharge_csv"]);
   if (root["checkpoint"])
     read_checkpoint(r, root["checkpoint"], s);
+  // A checkpoint holds the scene's particles, all of them; a run that loses some through an
+  // outlet cannot be resumed from one yet.
+  if (s.checkpoint && !s.outlets.empty())
+    r.fail("checkpoint", "not yet with outlets: a resumed run would need the particles that left",
+           root["checkpoint"]);
   validate_scene(s);
   fill_fingerprint(root, s);
   return s;

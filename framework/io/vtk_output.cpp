@@ -353,16 +353,56 @@ void VtkSeriesWriter::write_walls(const std::vector<PlaneWall>& walls, const Par
   vtkNew<vtkDoubleArray> surface;
   surface->SetName("surface_velocity");
   surface->SetNumberOfComponents(3);
+  const auto add_cell = [&](const std::vector<Vec3>& poly, int wall, const Vec3& u) {
+    polys->InsertNextCell(static_cast<vtkIdType>(poly.size()));
+    for (const Vec3& q : poly)
+      polys->InsertCellPoint(points->InsertNextPoint(q.x(), q.y(), q.z()));
+    index->InsertNextValue(wall);
+    surface->InsertNextTuple3(u.x(), u.y(), u.z());
+  };
   for (std::size_t k = 0; k < walls.size(); ++k) {
     const std::vector<Vec3> poly = clip_plane_to_box(walls[k], lo, hi);
     if (poly.empty())
       continue;
-    polys->InsertNextCell(static_cast<vtkIdType>(poly.size()));
-    for (const Vec3& q : poly)
-      polys->InsertCellPoint(points->InsertNextPoint(q.x(), q.y(), q.z()));
-    index->InsertNextValue(static_cast<int>(k));
     const Vec3& u = walls[k].surface_velocity;
-    surface->InsertNextTuple3(u.x(), u.y(), u.z());
+    if (!(walls[k].opening > 0.0)) {
+      add_cell(poly, static_cast<int>(k), u);
+      continue;
+    }
+    // A plate: kCylinderSides quads from the opening's rim out along rays to the clipped polygon
+    // (convex, and holding the opening's centre: else the plate is drawn whole).
+    const Vec3 c = walls[k].point, n = walls[k].normal;
+    const Vec3 e1 = n.unitOrthogonal(), e2 = n.cross(e1);
+    const auto reach = [&](const Vec3& dir) { // distance from c along dir to the polygon's edge
+      double t = std::numeric_limits<double>::infinity();
+      for (std::size_t j = 0; j < poly.size(); ++j) {
+        const Vec3 a = poly[j], b = poly[(j + 1) % poly.size()];
+        const Vec3 m = n.cross(b - a); // in the plane, across the edge
+        const double den = m.dot(dir);
+        if (den != 0.0) {
+          const double s = m.dot(a - c) / den;
+          if (s > 0.0)
+            t = std::min(t, s);
+        }
+      }
+      return t;
+    };
+    std::vector<Vec3> rim, edge;
+    bool inside = true;
+    for (int s = 0; s <= kCylinderSides; ++s) {
+      const double phi = 2.0 * std::numbers::pi * s / kCylinderSides;
+      const Vec3 dir = std::cos(phi) * e1 + std::sin(phi) * e2;
+      const double t = reach(dir);
+      inside = inside && std::isfinite(t) && t > walls[k].opening;
+      rim.push_back(c + walls[k].opening * dir);
+      edge.push_back(c + (std::isfinite(t) ? t : walls[k].opening) * dir);
+    }
+    if (!inside) {
+      add_cell(poly, static_cast<int>(k), u);
+      continue;
+    }
+    for (int s = 0; s < kCylinderSides; ++s)
+      add_cell({rim[s], rim[s + 1], edge[s + 1], edge[s]}, static_cast<int>(k), u);
   }
   // A cylinder along the particles' reach on its axis, from its point if none.
   for (std::size_t k = 0; k < cylinders.size(); ++k) {

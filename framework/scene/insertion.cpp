@@ -318,7 +318,7 @@ std::vector<ParticleSpec> insert_particles(const InsertSpec& spec,
       const Vec3 x = inside(draw_position(spec.region, r, random));
       const bool clear =
           std::all_of(walls.begin(), walls.end(),
-                      [&](const PlaneWall& w) { return w.signed_distance(x) >= r; }) &&
+                      [&](const PlaneWall& w) { return w.distance(x) >= r; }) &&
           std::all_of(cylinders.begin(), cylinders.end(),
                       [&](const CylinderWall& c) { return c.signed_distance(x) >= r; });
       if (!clear || overlaps_any(x, r))

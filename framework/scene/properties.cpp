@@ -99,6 +99,9 @@ FallBound::FallBound(const Scene& scene) {
   // Primal: maximise down . x subject to n_k . x >= n_k . p_k + r. Dual: minimise
   // -sum y_k (n_k . p_k + r) subject to sum y_k n_k = -down, y >= 0; its optimum is at a basic
   // solution, with at most three walls. No feasible y: the drop is unbounded.
+  // A plate (a plane with an opening) counts as its plane: what hits its face has fallen at most
+  // that far. What falls through its opening falls further: the kinetic-energy bound, which
+  // would need that drop, is off in a scene with a plate (kinetic_energy_bound).
   const std::vector<PlaneWall>& w = scene.walls;
   const std::size_t nw = w.size();
   const auto consider = [&](std::initializer_list<std::size_t> set) {

@@ -8,6 +8,7 @@
 #include "integrators/integrators.hpp"
 #include "neighbor/neighbor_search.hpp"
 #include "walls/cylinder.hpp"
+#include "walls/outlet.hpp"
 #include "walls/plane.hpp"
 
 #include <cmath>
@@ -155,10 +156,17 @@ struct CheckpointOutput {
   Cadence cadence;
 };
 
+// discharge_csv: {file}: a row for each particle that left through an outlet (when, which
+// outlet, the particle as it left), written as they leave.
+struct DischargeCsvOutput {
+  std::string file;
+};
+
 struct Outputs {
   std::optional<VtkOutput> vtk;
   std::optional<TrajectoryCsvOutput> trajectory_csv;
-  bool any() const { return vtk || trajectory_csv; }
+  std::optional<DischargeCsvOutput> discharge_csv;
+  bool any() const { return vtk || trajectory_csv || discharge_csv; }
 };
 
 struct Scene {
@@ -168,6 +176,9 @@ struct Scene {
   ContactSpec contact;
   std::vector<PlaneWall> walls;
   std::vector<CylinderWall> cylinders; // cylinder walls; their indices follow the planes'
+  // Regions that take particles out of the run after each step (walls/outlet.hpp); none by
+  // default.
+  std::vector<Outlet> outlets;
   // Periodic boundaries along any of x, y, z (neighbor/periodic_box.hpp); none by default.
   PeriodicBox periodic;
   std::vector<ParticleSpec> particles;

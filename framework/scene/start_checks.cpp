@@ -62,7 +62,7 @@ void check_initial_overlaps(const Scene& s) {
     const ParticleSpec& p = s.particles[i];
     const std::string key = fmt::format("particles[{}].position", i);
     for (const PlaneWall& w : s.walls) {
-      const double d = w.signed_distance(p.position);
+      const double d = w.distance(p.position);
       if (d < 0.0)
         fail(s, key, fmt::format("centre is outside the walls (behind wall '{}')", shown(w.name)));
       if (d < p.radius && !allow)

@@ -12,6 +12,7 @@
 #include "contact/contact_forces.hpp"
 #include "forces/uniform_gas.hpp"
 #include "integrators/integrators.hpp"
+#include "walls/outlet.hpp"
 
 #include <fmt/format.h>
 
@@ -70,12 +71,16 @@ struct EnergyBalance {
   double initial = 0.0;   // J, the mechanical energy when accounting began
   // J, the work of moving wall surfaces (conveyor belts) on the particles: energy fed in.
   double boundary_work = 0.0;
+  // J, the mechanical energy (kinetic, rotational, potential) the particles that left through
+  // outlets took with them, each at the state it left in.
+  double removed = 0.0;
   double mechanical() const {
     return kinetic_translational + kinetic_rotational + potential + stored;
   }
   double dissipated() const { return normal + tangential + sliding + rolling + stiffness; }
-  // mechanical + dissipated - initial - boundary work, J: the integrator's error in the balance.
-  double error() const { return mechanical() + dissipated() - initial - boundary_work; }
+  // mechanical + dissipated + removed - initial - boundary work, J: the integrator's error in
+  // the balance.
+  double error() const { return mechanical() + dissipated() + removed - initial - boundary_work; }
 };
 
 template <class Integrator> class Engine {
@@ -116,7 +121,7 @@ public:
     // A scene without pair contacts with a staged integrator takes each step particle by
     // particle (fused_step); decided once per run.
     const bool fused = Integrator::staged && forces_->per_particle() && !p_.rotates() && !energy_ &&
-                       fixed_.empty() && !periodic_;
+                       fixed_.empty() && !periodic_ && outlets_.empty();
     while (steps_ < last) {
       advance(fused);
       if (!observer(static_cast<const Engine&>(*this)))
@@ -203,6 +208,19 @@ public:
     return b;
   }
 
+  // Outlets (walls/outlet.hpp), before the run: after each step, a particle whose centre is in an
+  // outlet's region (the first that holds it) leaves the run. Its partners keep that step's force
+  // from it (their accelerations at this state were evaluated with it); an outlet where
+  // particles fly free, as below an orifice, has none.
+  void set_outlets(std::vector<Outlet> outlets) {
+    outlets_ = std::move(outlets);
+    tallies_.assign(outlets_.size(), OutletTally{});
+  }
+  const std::vector<Outlet>& outlets() const { return outlets_; }
+  const std::vector<OutletTally>& outlet_tallies() const { return tallies_; }
+  // Every particle that left, in the order it left.
+  const std::vector<OutflowEvent>& outflow() const { return outflow_; }
+
   double kinetic_energy() const {
     double e = 0.0;
     for (std::size_t i = 0; i < p_.size(); ++i)
@@ -256,6 +274,60 @@ private:
       if (p_.rotates())
         set_zero(p_.angular_acceleration[i]);
     }
+  }
+
+  [[gnu::noinline]] void remove_outflow() {
+    std::vector<char>& keep = keep_;
+    keep.assign(p_.size(), 1);
+    bool any = false;
+    const Vec3 g = forces_->gravity();
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      for (std::size_t k = 0; k < outlets_.size(); ++k) {
+        if (!outlets_[k].region.contains(p_.position[i]))
+          continue;
+        keep[i] = 0;
+        any = true;
+        ++tallies_[k].count;
+        tallies_[k].mass += p_.mass[i];
+        outflow_.push_back({time(), static_cast<int>(k), p_.id[i], p_.radius[i], p_.mass[i],
+                            p_.position[i], p_.velocity[i]});
+        if (energy_) {
+          const Vec3 x = p_.image.empty()
+                             ? p_.position[i]
+                             : forces_->periodic().unwrapped(p_.position[i], p_.image[i]);
+          ledger_.removed +=
+              0.5 * p_.mass[i] * p_.velocity[i].squaredNorm() - p_.mass[i] * g.dot(x);
+          if (p_.rotates())
+            ledger_.removed += 0.5 * p_.angular_velocity[i].squaredNorm() / p_.inv_inertia[i];
+        }
+        break;
+      }
+    if (!any)
+      return;
+    p_.keep_only(keep);
+    if (gas_)
+      gas_->keep_only(keep);
+    // The scheme's per-particle history (Adams-Bashforth's previous rates) follows its particles.
+    IntegratorHistory h = integrator_.history();
+    for (auto& [name, values] : h)
+      if (values.size() == keep.size()) {
+        std::size_t n = 0;
+        for (std::size_t i = 0; i < keep.size(); ++i)
+          if (keep[i])
+            values[n++] = values[i];
+        values.resize(n);
+      }
+    integrator_.restore_history(h);
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < keep.size(); ++i)
+      if (keep[i])
+        max_speed2_[n++] = max_speed2_[i];
+    max_speed2_.resize(n);
+    fixed_.clear();
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      if (p_.fixed(i))
+        fixed_.push_back(i);
+    forces_->particles_removed(p_);
   }
 
   // The balance starts at the state of the last evaluation (the initial one): its stored energy
@@ -327,6 +399,8 @@ private:
     if (energy_) [[unlikely]]
       account_step();
     check_health();
+    if (!outlets_.empty()) [[unlikely]]
+      remove_outflow();
   }
 
   // Both stages, the particle's forces and its health terms in one pass, with the particle's
@@ -472,6 +546,10 @@ private:
   ContactEnergy previous_, before_previous_; // the contacts' powers one and two evaluations back
   double tangential_at_start_ = 0.0, rolling_at_start_ = 0.0; // the history springs' energies
   double rolling_fed_ = 0.0; // J, the power fed to the rolling springs, integrated
+  std::vector<Outlet> outlets_;
+  std::vector<OutletTally> tallies_;  // by outlet
+  std::vector<OutflowEvent> outflow_; // every particle that left
+  std::vector<char> keep_;            // remove_outflow's scratch
 };
 
 } // namespace vdem

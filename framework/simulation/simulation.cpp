@@ -50,10 +50,13 @@ std::unique_ptr<ForceField> make_force_field(const Scene& scene, double dt) {
 // stop a fall (an inclined plane, tilted gravity, a chute) no bound exists and the check is
 // off; the other checks (non-finite state, travel per step, a centre through a wall) remain.
 // A gas is a source of energy too (an updraft lifts particles), and so is a moving wall surface
-// (a belt drives what it carries, for as long as it runs): with either the check is off.
+// (a belt drives what it carries, for as long as it runs): with either the check is off, and
+// with a plate, whose opening lets particles fall further than its plane bounds.
 double kinetic_energy_bound(const Scene& scene, const Particles& p, const ForceField& forces) {
   const double inf = std::numeric_limits<double>::infinity();
-  if (scene.gas || scene_has_moving_surfaces(scene))
+  if (scene.gas || scene_has_moving_surfaces(scene) ||
+      std::any_of(scene.walls.begin(), scene.walls.end(),
+                  [](const PlaneWall& w) { return w.opening > 0.0; }))
     return inf;
   double energy = forces.normal_contact_energy(p);
   const double g = scene.gravity.norm();
@@ -112,11 +115,14 @@ Simulation compose(const Scene& scene) {
   std::optional<UniformGas> gas;
   if (scene.gas)
     gas.emplace(*scene.gas, scene.gravity, particles);
-  return with_integrator(scene.integrator, [&](auto integrator) -> Simulation {
+  Simulation sim = with_integrator(scene.integrator, [&](auto integrator) -> Simulation {
     using I = decltype(integrator);
     return Simulation(std::in_place_type<Engine<I>>, std::move(particles), std::move(forces), dt,
                       limits, std::move(gas));
   });
+  if (!scene.outlets.empty())
+    std::visit([&](auto& e) { e.set_outlets(scene.outlets); }, sim);
+  return sim;
 }
 
 } // namespace vdem

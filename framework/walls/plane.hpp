@@ -4,6 +4,7 @@
 #include "base/particles.hpp"
 
 #include <array>
+#include <cmath>
 #include <string>
 
 namespace vdem {
@@ -15,9 +16,36 @@ struct PlaneWall {
   // The velocity of the wall's surface, in its plane (a conveyor belt): the plane stays where it
   // is, and a contact's relative velocity is the particle's less this. m/s; zero: at rest.
   Vec3 surface_velocity = Vec3::Zero();
+  // The radius of a circular opening centred at `point` (a silo's orifice), m; zero: none. A
+  // plane with an opening is a plate: two-sided (what falls through the opening is below it),
+  // and its opening's rim is an edge a sphere can rest on.
+  double opening = 0.0;
 
   double signed_distance(const Vec3& x) const { return normal.dot(x - point); }
-  double overlap(const Vec3& x, double radius) const { return radius - signed_distance(x); }
+  double overlap(const Vec3& x, double radius) const { return radius - distance(x); }
+  // The distance a contact sees: the signed distance of a plane; for a plate, the distance to the
+  // nearest point of the plate, on its face or its rim.
+  double distance(const Vec3& x) const {
+    if (!(opening > 0.0))
+      return signed_distance(x);
+    const double h = signed_distance(x);
+    const double rho = (x - point - h * normal).norm();
+    return rho >= opening ? std::abs(h) : std::hypot(h, opening - rho);
+  }
+  // The unit normal from the plate's nearest point to x (a plane: its normal).
+  Vec3 normal_at(const Vec3& x) const {
+    if (!(opening > 0.0))
+      return normal;
+    const double h = signed_distance(x);
+    const Vec3 e = x - point - h * normal;
+    const double rho = e.norm();
+    if (rho >= opening)
+      return h < 0.0 ? Vec3(-normal) : normal;
+    const Vec3 out = rho > 0.0 ? Vec3(e / rho) : normal.unitOrthogonal();
+    const Vec3 d = x - (point + opening * out);
+    const double n = d.norm();
+    return n > 0.0 ? Vec3(d / n) : normal;
+  }
 };
 
 // The six inward-facing planes of an axis-aligned box [lo, hi].

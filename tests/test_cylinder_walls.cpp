@@ -8,6 +8,7 @@
 #include "io/vtk_output.hpp"
 #include "scene/properties.hpp"
 #include "simulation/simulation.hpp"
+#include "test_helpers.hpp"
 #include "test_vtk_helpers.hpp"
 
 #include <vtkCell.h>
@@ -78,30 +79,10 @@ std::string particle(const Vec3& x, const Vec3& v, const Vec3& w = Vec3::Zero())
                      vec(x), vec(v), vec(w), kRadius);
 }
 
-struct Sample {
-  Vec3 x, v, w;
-};
-struct Trace {
-  std::vector<Sample> steps;
-  std::optional<EnergyBalance> energy;
-};
-
+using Sample = test::FirstParticleSample;
+using Trace = test::FirstParticleTrace;
 Trace run(const std::string& text, const std::string& name) {
-  const Scene scene = parse_scene(text, name);
-  Simulation sim = compose(scene);
-  Trace out;
-  std::visit(
-      [&](auto& e) {
-        e.run(scene.end_time, [&](const auto& en) {
-          const Particles& p = en.particles();
-          out.steps.push_back({p.position[0], p.velocity[0],
-                               p.rotates() ? Vec3(p.angular_velocity[0]) : Vec3(Vec3::Zero())});
-          return true;
-        });
-        out.energy = e.energy();
-      },
-      sim);
-  return out;
+  return test::trace_first_particle(text, name);
 }
 
 const char* const kLinear = "{k_n: 1.0e5, e_n: 0.8}";

@@ -9,11 +9,39 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
 
 namespace vdem::test {
+
+// The first particle's state after every step of the scene `text` (`name` in messages), and the
+// energy balance at the end where the scene keeps one.
+struct FirstParticleSample {
+  Vec3 x, v, w;
+};
+struct FirstParticleTrace {
+  std::vector<FirstParticleSample> steps;
+  std::optional<EnergyBalance> energy;
+};
+inline FirstParticleTrace trace_first_particle(const std::string& text, const std::string& name) {
+  const Scene scene = parse_scene(text, name);
+  Simulation sim = compose(scene);
+  FirstParticleTrace out;
+  std::visit(
+      [&](auto& e) {
+        e.run(scene.end_time, [&](const auto& en) {
+          const Particles& p = en.particles();
+          out.steps.push_back({p.position[0], p.velocity[0],
+                               p.rotates() ? Vec3(p.angular_velocity[0]) : Vec3(Vec3::Zero())});
+          return true;
+        });
+        out.energy = e.energy();
+      },
+      sim);
+  return out;
+}
 
 // `name` in the folder `folder` of the system's temporary directory (created if need be).
 inline std::string temp_path(const std::string& folder, const std::string& name) {

@@ -5,6 +5,7 @@
 #include "io/scene_yaml.hpp"
 #include "scene/properties.hpp"
 #include "simulation/simulation.hpp"
+#include "test_helpers.hpp"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -71,32 +72,11 @@ energy: {}
                      vec(velocity), kRadius, integrator, dt, end_time, energy ? "true" : "false");
 }
 
-struct Sample {
-  Vec3 x, v, w;
-};
-
 // Every step's state, and the energy balance at the end (when kept).
-struct BeltRun {
-  std::vector<Sample> steps;
-  std::optional<EnergyBalance> energy;
-};
-
+using Sample = test::FirstParticleSample;
+using BeltRun = test::FirstParticleTrace;
 BeltRun run(const std::string& text, const std::string& name) {
-  const Scene scene = parse_scene(text, name);
-  Simulation sim = compose(scene);
-  BeltRun out;
-  std::visit(
-      [&](auto& e) {
-        e.run(scene.end_time, [&](const auto& en) {
-          const Particles& p = en.particles();
-          out.steps.push_back({p.position[0], p.velocity[0],
-                               p.rotates() ? Vec3(p.angular_velocity[0]) : Vec3(Vec3::Zero())});
-          return true;
-        });
-        out.energy = e.energy();
-      },
-      sim);
-  return out;
+  return test::trace_first_particle(text, name);
 }
 
 using Combination = std::tuple<std::string, std::string>; // law, integrator

@@ -36,22 +36,15 @@ bool written_by_vtk_series(const fs::path& file, const fs::path& folder) {
 std::string vtk_folder_of(const Scene& s, const std::optional<std::string>& output_dir) {
   return s.outputs.vtk ? (output_dir ? *output_dir : s.outputs.vtk->folder) : "";
 }
+std::string in_output_dir(const std::string& file, const std::optional<std::string>& output_dir) {
+  return output_dir ? (fs::path(*output_dir) / fs::path(file).filename()).string() : file;
+}
 std::string csv_path_of(const Scene& s, const std::optional<std::string>& output_dir) {
-  if (!s.outputs.trajectory_csv)
-    return "";
-  fs::path f = s.outputs.trajectory_csv->file;
-  if (output_dir)
-    f = fs::path(*output_dir) / f.filename();
-  return f.string();
+  return s.outputs.trajectory_csv ? in_output_dir(s.outputs.trajectory_csv->file, output_dir) : "";
 }
 
 std::string discharge_path_of(const Scene& s, const std::optional<std::string>& output_dir) {
-  if (!s.outputs.discharge_csv)
-    return "";
-  fs::path f = s.outputs.discharge_csv->file;
-  if (output_dir)
-    f = fs::path(*output_dir) / f.filename();
-  return f.string();
+  return s.outputs.discharge_csv ? in_output_dir(s.outputs.discharge_csv->file, output_dir) : "";
 }
 
 } // namespace

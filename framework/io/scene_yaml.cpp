@@ -354,16 +354,23 @@ void read_periodic(const YamlReader& r, const YAML::Node& n, Scene& s) {
   }
 }
 
+// parent.name: a direction, as a unit vector; the zero vector refused. Scaled first: |n| of
+// components of 1e308 or 1e-320 over- or underflows.
+Vec3 direction(const YamlReader& r, const YAML::Node& parent, const std::string& key,
+               const char* name) {
+  const Vec3 v = r.vector3(r.child(parent, key, name), key + "." + name);
+  if (v.cwiseAbs().maxCoeff() == 0.0)
+    r.fail(key + "." + name, "must not be the zero vector", parent[name]);
+  return v.stableNormalized();
+}
+
 // cylinder: {point, axis, radius, side: inside | outside, name, angular_velocity}
 CylinderWall read_cylinder(const YamlReader& r, const YAML::Node& c, const std::string& key,
                            const std::string& default_name) {
   r.allow_keys(c, key, {"point", "axis", "radius", "side", "name", "angular_velocity"});
   CylinderWall w;
   w.point = r.vector3(r.child(c, key, "point"), key + ".point");
-  const Vec3 a = r.vector3(r.child(c, key, "axis"), key + ".axis");
-  if (a.cwiseAbs().maxCoeff() == 0.0)
-    r.fail(key + ".axis", "must not be the zero vector", c["axis"]);
-  w.axis = a.stableNormalized();
+  w.axis = direction(r, c, key, "axis");
   w.radius = positive(r, r.child(c, key, "radius"), key + ".radius");
   if (!std::isfinite(w.radius))
     r.fail(key + ".radius", "must be finite", c["radius"]);
@@ -406,11 +413,7 @@ void read_walls(const YamlReader& r, const YAML::Node& n, Scene& s) {
       r.allow_keys(p, pk, {"point", "normal", "name", "surface_velocity", "opening"});
       PlaneWall w;
       w.point = r.vector3(r.child(p, pk, "point"), pk + ".point");
-      const Vec3 nrm = r.vector3(r.child(p, pk, "normal"), pk + ".normal");
-      if (nrm.cwiseAbs().maxCoeff() == 0.0)
-        r.fail(pk + ".normal", "must not be the zero vector", p["normal"]);
-      w.normal = nrm.stableNormalized(); // scaled first: |n| of 1e308 or 1e-320 components
-                                         // over- or underflows
+      w.normal = direction(r, p, pk, "normal");
       w.name = p["name"] ? r.text(p["name"], pk + ".name") : key;
       if (const YAML::Node v = p["surface_velocity"]) {
         // A belt moves in its plane; a velocity along the normal would move the plane itself
@@ -770,10 +773,7 @@ InsertRegion read_region(const YamlReader& r, const YAML::Node& n, const std::st
   r.allow_keys(c, k, {"base", "axis", "radius", "length"});
   g.kind = InsertRegion::Kind::Cylinder;
   g.base = r.vector3(r.child(c, k, "base"), k + ".base");
-  const Vec3 a = r.vector3(r.child(c, k, "axis"), k + ".axis");
-  if (a.cwiseAbs().maxCoeff() == 0.0)
-    r.fail(k + ".axis", "must not be the zero vector", c["axis"]);
-  g.axis = a.stableNormalized();
+  g.axis = direction(r, c, k, "axis");
   g.radius = positive(r, r.child(c, k, "radius"), k + ".radius");
   g.length = positive(r, r.child(c, k, "length"), k + ".length");
   return g;
@@ -915,10 +915,7 @@ void read_outlets(const YamlReader& r, const YAML::Node& n, Scene& s) {
       r.allow_keys(h, hk, {"point", "normal"});
       o.region.kind = OutletRegion::Kind::HalfSpace;
       o.region.point = r.vector3(r.child(h, hk, "point"), hk + ".point");
-      const Vec3 nrm = r.vector3(r.child(h, hk, "normal"), hk + ".normal");
-      if (nrm.cwiseAbs().maxCoeff() == 0.0)
-        r.fail(hk + ".normal", "must not be the zero vector", h["normal"]);
-      o.region.normal = nrm.stableNormalized();
+      o.region.normal = direction(r, h, hk, "normal");
     } else {
       const InsertRegion b = read_region(r, g, rk);
       if (b.kind == InsertRegion::Kind::Box) {

@@ -237,25 +237,27 @@ protected:
   };
   // The one formula the contact loops use for a wall overlap (force, skip, candidates, touching
   // set), so their tests of a contact agree to the last bit.
-  static double overlap(const Plane& w, const Vec3& x, double r) {
+  [[gnu::always_inline]] static double overlap(const Plane& w, const Vec3& x, double r) {
     return r + w.offset - w.normal.dot(x);
   }
   // Wall w (planes, then cylinders) against a centre x: its overlap, its normal into the domain,
-  // and the velocity of its surface at a contact point c (only where some wall moves).
-  double wall_overlap(std::size_t w, const Vec3& x, double r) const {
+  // and the velocity of its surface at a contact point c (only where some wall moves). Inlined:
+  // event_rk4's frozen loops and touching tests call them per wall at every stage (out of line,
+  // DEM02 with event_rk4 took 1.15 times the instructions).
+  [[gnu::always_inline]] double wall_overlap(std::size_t w, const Vec3& x, double r) const {
     const std::size_t np = planes_.size();
     if (w < np)
       return plates_ ? plane_overlap(w, x, r) : overlap(planes_[w], x, r);
     return cylinders_[w - np].overlap(x, r);
   }
-  Vec3 wall_normal(std::size_t w, const Vec3& x) const {
+  [[gnu::always_inline]] Vec3 wall_normal(std::size_t w, const Vec3& x) const {
     const std::size_t np = planes_.size();
     if (w < np)
       return plates_ && walls_[w].opening > 0.0 ? walls_[w].normal_at(x) : planes_[w].normal;
     return cylinders_[w - np].normal(x);
   }
   // A plane's overlap where some plane is a plate (has an opening).
-  double plane_overlap(std::size_t w, const Vec3& x, double r) const {
+  [[gnu::always_inline]] double plane_overlap(std::size_t w, const Vec3& x, double r) const {
     return walls_[w].opening > 0.0 ? walls_[w].overlap(x, r) : overlap(planes_[w], x, r);
   }
   Vec3 wall_surface_velocity(std::size_t w, const Vec3& c) const {

@@ -6,6 +6,7 @@ add_library(vdem_framework
   integrators/integrators.cpp
   neighbor/neighbor_search.cpp
   scene/insertion.cpp
+  walls/triangle_mesh.cpp
   scene/material_pairs.cpp
   scene/properties.cpp
   scene/stability.cpp
@@ -14,6 +15,7 @@ add_library(vdem_framework
   io/atomic_file.cpp
   io/checkpoint.cpp
   io/scene_yaml.cpp
+  io/stl_reader.cpp
   io/trajectory_csv.cpp
   io/yaml_reader.cpp
   io/scene_outputs.cpp

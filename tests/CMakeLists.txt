@@ -12,6 +12,7 @@ add_executable(vdem_unit_tests
   test_contact_laws.cpp
   test_cylinder_walls.cpp
   test_material_pairs.cpp
+  test_mesh_walls.cpp
   test_moving_walls.cpp
   test_friction.cpp
   test_damping.cpp
@@ -341,6 +342,14 @@ add_test(NAME scenes.silo
           $<TARGET_FILE:vdem> ${PROJECT_SOURCE_DIR}/data/scenes/silo.yaml
           ${CMAKE_CURRENT_BINARY_DIR}/silo)
 set_tests_properties(scenes.silo PROPERTIES LABELS unit TIMEOUT 300)
+
+# The example scene of a mesh wall: 400 spheres poured into a hopper read from an STL file leave
+# through its orifice (doc/physics.md section 22).
+add_test(NAME scenes.mesh_hopper
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/mesh_hopper_scene.py
+          $<TARGET_FILE:vdem> ${PROJECT_SOURCE_DIR}/data/scenes/mesh_hopper.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/mesh_hopper)
+set_tests_properties(scenes.mesh_hopper PROPERTIES LABELS unit TIMEOUT 600)
 
 # The fuzzers' dictionary lists the scene keys io/scene_yaml.cpp allows, regenerated from it
 # (tools/fuzz/make_dict.py): a key added to the loader and not to fuzz/scene.dict fails here.

@@ -336,14 +336,7 @@ TEST(CylinderDrum, EverySearchFindsTheSameCylinderContacts) {
     std::string text =
         scene_text(wall_text("inside"), kLinear, ps, "velocity_verlet", 0.3, -kG * kUp);
     text += fmt::format("neighbor_search: {{method: {}}}\n", method);
-    const Scene scene = parse_scene(text, "drum_bed.yaml");
-    Simulation sim = compose(scene);
-    std::visit(
-        [&](auto& e) {
-          e.run(scene.end_time);
-          finals.emplace_back(e.particles().position.begin(), e.particles().position.end());
-        },
-        sim);
+    finals.push_back(test::final_positions(text, "drum_bed.yaml"));
   }
   for (std::size_t m = 1; m < finals.size(); ++m)
     for (std::size_t i = 0; i < finals[0].size(); ++i)

@@ -43,6 +43,21 @@ inline FirstParticleTrace trace_first_particle(const std::string& text, const st
   return out;
 }
 
+// The particles' positions at the end of the scene `text` (`name` in messages), run to its
+// end_time.
+inline std::vector<Vec3> final_positions(const std::string& text, const std::string& name) {
+  const Scene scene = parse_scene(text, name);
+  Simulation sim = compose(scene);
+  std::vector<Vec3> out;
+  std::visit(
+      [&](auto& e) {
+        e.run(scene.end_time);
+        out.assign(e.particles().position.begin(), e.particles().position.end());
+      },
+      sim);
+  return out;
+}
+
 // `name` in the folder `folder` of the system's temporary directory (created if need be).
 inline std::string temp_path(const std::string& folder, const std::string& name) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / folder;

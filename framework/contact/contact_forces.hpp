@@ -14,6 +14,7 @@
 #include "neighbor/neighbor_search.hpp"
 #include "walls/cylinder.hpp"
 #include "walls/plane.hpp"
+#include "walls/triangle_mesh.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -181,7 +182,17 @@ public:
     clearance2_.clear();
   }
   const std::vector<CylinderWall>& cylinders() const { return cylinders_; }
-  std::size_t wall_count() const { return planes_.size() + cylinders_.size(); }
+  // Triangle mesh walls (walls/triangle_mesh.hpp), set before the first evaluation: their
+  // triangles' indices follow the cylinders'.
+  void set_meshes(const std::vector<TriangleMesh>& meshes) {
+    triangles_ = TriangleWalls(meshes);
+    max_abs_offset_ = std::max(max_abs_offset_, 3.0 * triangles_.max_abs_coordinate());
+    clearance2_.clear();
+  }
+  const TriangleWalls& triangles() const { return triangles_; }
+  // The wall index of the first triangle.
+  std::size_t first_triangle() const { return planes_.size() + cylinders_.size(); }
+  std::size_t wall_count() const { return first_triangle() + triangles_.size(); }
   const Vec3& gravity() const { return gravity_; }
 
   // Periodic boundaries (neighbor/periodic_box.hpp): pairs meet through the box's faces. The
@@ -240,21 +251,34 @@ protected:
   [[gnu::always_inline]] static double overlap(const Plane& w, const Vec3& x, double r) {
     return r + w.offset - w.normal.dot(x);
   }
-  // Wall w (planes, then cylinders) against a centre x: its overlap, its normal into the domain,
-  // and the velocity of its surface at a contact point c (only where some wall moves). Inlined:
-  // event_rk4's frozen loops and touching tests call them per wall at every stage (out of line,
-  // DEM02 with event_rk4 took 1.15 times the instructions).
+  // Wall w (planes, then cylinders, then triangles) against a centre x: its overlap, its normal
+  // into the domain, and the velocity of its surface at a contact point c (only where some wall
+  // moves). Inlined: event_rk4's frozen loops and touching tests call them per wall at every
+  // stage (out of line, DEM02 with event_rk4 took 1.15 times the instructions).
+  // A triangle's overlap is the one its contact acts with: -infinity where a neighbour shadows it
+  // (walls/triangle_mesh.hpp).
   [[gnu::always_inline]] double wall_overlap(std::size_t w, const Vec3& x, double r) const {
     const std::size_t np = planes_.size();
     if (w < np)
       return plates_ ? plane_overlap(w, x, r) : overlap(planes_[w], x, r);
-    return cylinders_[w - np].overlap(x, r);
+    if (w < np + cylinders_.size())
+      return cylinders_[w - np].overlap(x, r);
+    return triangles_.overlap(w - np - cylinders_.size(), x, r);
+  }
+  // The same, but a triangle's as if it were alone: for what must see every wall in reach (the
+  // candidate lists, the fused pass's clearances) and for a frozen contact continued through a
+  // step.
+  [[gnu::always_inline]] double wall_reach(std::size_t w, const Vec3& x, double r) const {
+    const std::size_t nf = first_triangle();
+    return w < nf ? wall_overlap(w, x, r) : triangles_.reach(w - nf, x, r);
   }
   [[gnu::always_inline]] Vec3 wall_normal(std::size_t w, const Vec3& x) const {
     const std::size_t np = planes_.size();
     if (w < np)
       return plates_ && walls_[w].opening > 0.0 ? walls_[w].normal_at(x) : planes_[w].normal;
-    return cylinders_[w - np].normal(x);
+    if (w < np + cylinders_.size())
+      return cylinders_[w - np].normal(x);
+    return triangles_.normal(w - np - cylinders_.size(), x);
   }
   // A plane's overlap where some plane is a plate (has an opening).
   [[gnu::always_inline]] double plane_overlap(std::size_t w, const Vec3& x, double r) const {
@@ -262,14 +286,17 @@ protected:
   }
   Vec3 wall_surface_velocity(std::size_t w, const Vec3& c) const {
     const std::size_t np = planes_.size();
+    if (w >= first_triangle())
+      return Vec3::Zero(); // meshes stand still
     return w < np ? surface_velocity_[w] : cylinders_[w - np].surface_velocity(c);
   }
   // The angular velocity of wall w's surface (a turning cylinder's), rad/s: the rolling laws
   // take the particle's spin relative to it.
   Vec3 wall_spin(std::size_t w) const {
     const std::size_t np = planes_.size();
-    return w < np ? Vec3::Zero()
-                  : Vec3(cylinders_[w - np].angular_velocity * cylinders_[w - np].axis);
+    return w < np || w >= first_triangle()
+               ? Vec3::Zero()
+               : Vec3(cylinders_[w - np].angular_velocity * cylinders_[w - np].axis);
   }
   // The clearance after a wall pass over particle i at x with smallest gap `gap`; the overlap
   // formula's rounding is below 1e-15 of the magnitudes in it.
@@ -283,6 +310,7 @@ protected:
   std::vector<Plane> planes_;          // walls_, compact
   std::vector<Vec3> surface_velocity_; // each plane's surface velocity, in its plane
   std::vector<CylinderWall> cylinders_;
+  TriangleWalls triangles_;
   // Whether any wall's surface moves: the contact loops test this, not each velocity.
   bool moving_ = false;
   bool plates_ = false; // whether any plane has an opening (PlaneWall::opening)
@@ -348,8 +376,17 @@ public:
         else
           refresh_lists(p);
       }
-      for (std::size_t k = 0; k < wall_candidates_.size(); ++k)
-        wall_contact<kE>(p, wall_candidates_[k].particle, wall_candidates_[k].wall, k, t);
+      const std::size_t nf = first_triangle();
+      for (std::size_t k = 0; k < wall_candidates_.size();) {
+        if (wall_candidates_[k].wall < nf) [[likely]] {
+          wall_contact<kE>(p, wall_candidates_[k].particle, wall_candidates_[k].wall, k, t);
+          ++k;
+          continue;
+        }
+        const std::size_t i = wall_candidates_[k].particle;
+        k = gather_mesh_candidates(k);
+        mesh_contacts<kE>(p, i, t);
+      }
       pair_contacts<kE>(p, t);
       for_each_index(n, threads_, [&](std::size_t i) {
         p.acceleration[i] = p.force[i] * p.inv_mass[i] + gravity_;
@@ -364,9 +401,15 @@ public:
         p.contacts[i] = 0;
         if (rot)
           set_zero(p.torque[i]);
-        const std::size_t nw = wall_count();
-        for (std::size_t w = 0; w < nw; ++w)
+        const std::size_t nw = wall_count(), nf = first_triangle();
+        for (std::size_t w = 0; w < nf; ++w)
           wall_contact<kE>(p, i, w, i * nw + w, t);
+        if (nw > nf) {
+          mesh_.clear();
+          for (std::size_t w = nf; w < nw; ++w)
+            mesh_.push_back({i * nw + w, static_cast<std::uint32_t>(w - nf), 0.0, false});
+          mesh_contacts<kE>(p, i, t);
+        }
         p.acceleration[i] = p.force[i] * p.inv_mass[i] + gravity_;
         if (rot)
           p.angular_acceleration[i] = p.torque[i] * p.inv_inertia[i];
@@ -744,7 +787,7 @@ private:
     const Vec3 wi = spin(i);
     if (wall)
       return wall_geometry_at(p, i, jw, xi, vi, wi,
-                              acting_overlap(wall_overlap(jw, xi, p.radius[i])));
+                              acting_overlap(wall_reach(jw, xi, p.radius[i])));
     ContactGeometry g;
     const std::size_t j = jw;
     Vec3 d = xi - (p.position[j] + tau * p.velocity[j]);
@@ -863,6 +906,8 @@ private:
     frozen_xi_rate_.assign(blocks * slots_, Vec3::Zero());
     frozen_u_.assign(blocks * slots_, Vec3::Zero());
     frozen_slides_.assign(blocks * slots_, 0);
+    if (!triangles_.empty())
+      hand_over_frozen(p);
     for_each_entry(
         p, [&](std::size_t slot, bool wall, std::size_t entry, std::size_t i, std::size_t jw) {
           ContactHistory<State>& h = wall ? wall_history_ : pair_history_;
@@ -1116,8 +1161,27 @@ private:
     else
       for (std::size_t w = 0; w < np; ++w)
         wall(w, overlap(planes_[w], x, r));
-    for (std::size_t w = np; w < nw; ++w)
+    const std::size_t nf = first_triangle();
+    for (std::size_t w = np; w < nf; ++w)
       [[unlikely]] wall(w, cylinders_[w - np].overlap(x, r));
+    if (nw > nf) [[unlikely]] {
+      // The triangles in reach (and those whose contact is ending), then their hand-overs. The
+      // fused pass may run on several threads: a buffer of each thread's own.
+      thread_local std::vector<MeshEntry> group;
+      group.clear();
+      for (std::size_t w = nf; w < nw; ++w) {
+        const auto tri = static_cast<std::uint32_t>(w - nf);
+        const TriangleWalls::Contact c = triangles_.contact(tri, x);
+        const double reach = r - c.distance;
+        gap = std::min(gap, -reach);
+        const bool acts = reach > 0.0 && !triangles_.shadowed(tri, x, r, c);
+        if (acts || history_touching(i * nw + w))
+          group.push_back({i * nw + w, tri, acts ? reach : -kInfinity, acts});
+      }
+      hand_over(p, i, group);
+      for (const MeshEntry& m : group)
+        wall(nf + m.triangle, m.delta);
+    }
     set_clearance(i, x, r, gap);
     p.force[i] = f;
     p.contacts[i] = contacts;
@@ -1127,6 +1191,111 @@ private:
     }
     return f * p.inv_mass[i] + gravity_;
   }
+  static constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  bool history_touching(std::size_t entry) const {
+    if constexpr (Model::has_state)
+      return wall_history_.touching(entry);
+    (void)entry;
+    return false;
+  }
+
+  // --- triangle meshes (walls/triangle_mesh.hpp) ---
+  // One particle's triangle entries: its history entry, the triangle, the overlap it acts with
+  // and whether it acts (touches and is not shadowed; while frozen, whether it is in the set).
+  struct MeshEntry {
+    std::size_t entry;
+    std::uint32_t triangle;
+    double delta;
+    bool acts;
+  };
+  // Scratch: the entries of the particle at hand, in the serial loops (the fused pass, which may
+  // be threaded, keeps its own per thread).
+  std::vector<MeshEntry> mesh_;
+
+  // The triangle candidates of one particle from candidate k on (a particle's candidates run in
+  // wall order, so its triangles end its run) into mesh_; returns the candidate after them.
+  std::size_t gather_mesh_candidates(std::size_t k) {
+    mesh_.clear();
+    const std::size_t nf = first_triangle(), i = wall_candidates_[k].particle;
+    for (; k < wall_candidates_.size() && wall_candidates_[k].particle == i; ++k)
+      mesh_.push_back({k, static_cast<std::uint32_t>(wall_candidates_[k].wall - nf), 0.0, false});
+    return k;
+  }
+  // Particle i against the triangles in mesh_: each acts with its overlap unless a neighbour
+  // shadows it, after the hand-overs.
+  template <bool kE> void mesh_contacts(Particles& p, std::size_t i, ContactEnergy* tally) {
+    const Vec3& x = p.position[i];
+    const double r = p.radius[i];
+    for (MeshEntry& m : mesh_) {
+      m.delta = frozen_ ? triangles_.reach(m.triangle, x, r) : triangles_.overlap(m.triangle, x, r);
+      m.acts = frozen_ ? wall_active_[m.entry] != kApart : m.delta > 0.0;
+    }
+    if (!frozen_)
+      hand_over(p, i, mesh_);
+    const std::size_t nf = first_triangle();
+    for (const MeshEntry& m : mesh_)
+      wall_contact_with<kE>(p, i, nf + m.triangle, m.entry, m.delta, tally);
+  }
+  // A contact on a flat or gently bent mesh moves from triangle to triangle as its sphere rolls
+  // or slides: where one begins on a triangle while another of the same particle ends on a
+  // neighbour (sharing a vertex) of the same mesh, the new one takes over the old one's history
+  // (its tangential and rolling springs), the best aligned by normal if several end. So a
+  // sphere held by friction on a triangulated slope stays held across the edges.
+  void hand_over(const Particles& p, std::size_t i, const std::vector<MeshEntry>& group) {
+    if constexpr (Model::has_state) {
+      for (const MeshEntry& b : group) {
+        if (!b.acts || wall_history_.touching(b.entry))
+          continue;
+        const Vec3 nb = triangles_.normal(b.triangle, p.position[i]);
+        const MeshEntry* best = nullptr;
+        double aligned = -2.0;
+        for (const MeshEntry& a : group) {
+          if (a.acts || !wall_history_.touching(a.entry) ||
+              triangles_.mesh_of(a.triangle) != triangles_.mesh_of(b.triangle) ||
+              !triangles_.adjacent(a.triangle, b.triangle))
+            continue;
+          const double c = nb.dot(triangles_.normal(a.triangle, p.position[i]));
+          if (c > aligned) {
+            aligned = c;
+            best = &a;
+          }
+        }
+        if (best)
+          wall_history_.hand_over(best->entry, b.entry);
+      }
+    } else {
+      (void)p, (void)i, (void)group;
+    }
+  }
+
+  // The hand-overs at a freeze: between the contacts that begin and end in the frozen set.
+  void hand_over_frozen(const Particles& p) {
+    const auto run = [&](std::size_t i) {
+      for (MeshEntry& m : mesh_)
+        m.acts = wall_active_[m.entry] != kApart;
+      hand_over(p, i, mesh_);
+    };
+    const std::size_t nf = first_triangle(), nw = wall_count();
+    if (search_) {
+      for (std::size_t k = 0; k < wall_candidates_.size();) {
+        if (wall_candidates_[k].wall < nf) {
+          ++k;
+          continue;
+        }
+        const std::size_t i = wall_candidates_[k].particle;
+        k = gather_mesh_candidates(k);
+        run(i);
+      }
+      return;
+    }
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      mesh_.clear();
+      for (std::size_t w = nf; w < nw; ++w)
+        mesh_.push_back({i * nw + w, static_cast<std::uint32_t>(w - nf), 0.0, false});
+      run(i);
+    }
+  }
+
   void particles_removed(Particles& p) override {
     if (search_) {
       search_->invalidate();
@@ -1223,10 +1392,18 @@ private:
     }
   }
 
+  // A plane's or a cylinder's contact (w < first_triangle(): a triangle's are mesh_contacts',
+  // where a frozen one is continued with its overlap as if it were alone). Inlined: out of line,
+  // event_rk4's frozen loop over DEM02's six walls took 1.2 times the instructions.
   template <bool kE>
-  void wall_contact(Particles& p, std::size_t i, std::size_t w, std::size_t entry,
-                    ContactEnergy* tally) {
-    double delta = wall_overlap(w, p.position[i], p.radius[i]);
+  [[gnu::always_inline]] void wall_contact(Particles& p, std::size_t i, std::size_t w,
+                                           std::size_t entry, ContactEnergy* tally) {
+    wall_contact_with<kE>(p, i, w, entry, wall_overlap(w, p.position[i], p.radius[i]), tally);
+  }
+  template <bool kE>
+  [[gnu::always_inline]] void wall_contact_with(Particles& p, std::size_t i, std::size_t w,
+                                                std::size_t entry, double delta,
+                                                ContactEnergy* tally) {
     if (frozen_) {
       if (!wall_active_[entry])
         return;
@@ -1244,7 +1421,7 @@ private:
     wall_candidates_.clear();
     for (std::size_t i = 0; i < p.size(); ++i)
       for (std::size_t k = 0; k < wall_count(); ++k)
-        if (wall_overlap(k, p.position[i], p.radius[i]) > -skin)
+        if (wall_reach(k, p.position[i], p.radius[i]) > -skin)
           wall_candidates_.push_back(
               {static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(k)});
   }

@@ -86,6 +86,13 @@ public:
   }
   // Entry k does not touch now: its contact, if any, has ended.
   void end(std::size_t k) { touching_[k] = 0; }
+  // The contact of entry `from` goes on as entry `to` (a mesh contact moving onto a neighbouring
+  // triangle): `to` takes its state, `from` ends.
+  void hand_over(std::size_t from, std::size_t to) {
+    state_[to] = state_[from];
+    touching_[to] = 1;
+    touching_[from] = 0;
+  }
 
   std::size_t size() const { return key_.size(); }
   bool touching(std::size_t k) const { return touching_[k] != 0; }

@@ -51,7 +51,8 @@ std::string discharge_path_of(const Scene& s, const std::optional<std::string>& 
 
 SceneOutputs::SceneOutputs(const Scene& scene, double dt,
                            const std::optional<std::string>& output_dir, const OutputsState* resume)
-    : walls_(scene.walls), cylinders_(scene.cylinders), walls_written_(resume != nullptr) {
+    : walls_(scene.walls), cylinders_(scene.cylinders), meshes_(scene.meshes),
+      walls_written_(resume != nullptr) {
   const auto& v = scene.outputs.vtk;
   const auto& c = scene.outputs.trajectory_csv;
   const std::string vtk_folder = vtk_folder_of(scene, output_dir);
@@ -128,7 +129,7 @@ void SceneOutputs::write_vtk(double time, const Particles& p, const ForceField* 
 void SceneOutputs::observe(long step, double time, const Particles& p, const ForceField* forces) {
   if (vtk_) {
     if (!walls_written_) {
-      vtk_->write_walls(walls_, p, cylinders_);
+      vtk_->write_walls(walls_, p, cylinders_, meshes_);
       walls_written_ = true;
     }
     if (vtk_schedule_->due(step, time)) {

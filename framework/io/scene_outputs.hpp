@@ -115,6 +115,7 @@ private:
   std::size_t discharged_ = 0; // the outflow events written so far
   std::vector<PlaneWall> walls_;
   std::vector<CylinderWall> cylinders_;
+  std::vector<TriangleMesh> meshes_;
   bool walls_written_ = false;
   long vtk_step_ = -1, csv_step_ = -1; // the step each last wrote
 };

@@ -1,4 +1,5 @@
 #include "io/scene_yaml.hpp"
+#include "io/stl_reader.hpp"
 #include "io/yaml_reader.hpp"
 
 #include "scene/insertion.hpp"
@@ -389,16 +390,127 @@ CylinderWall read_cylinder(const YamlReader& r, const YAML::Node& c, const std::
   return w;
 }
 
+// The largest mesh file read: a binary STL of some 20 million facets.
+constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t{1} << 30;
+
+// mesh: {file: part.stl, scale, translate, name, flat_angle} or {vertices: [[x, y, z], ...],
+// faces: [[i, j, k], ...], name, flat_angle}: a triangle mesh wall (walls/triangle_mesh.hpp),
+// from an STL file (ASCII or binary; the path is relative to the scene file; its coordinates
+// times `scale`, then moved by `translate`) or written out. Every face must have three distinct
+// corners that are not in a line.
+TriangleMesh read_mesh(const YamlReader& r, const YAML::Node& m, const std::string& key,
+                       const std::string& default_name) {
+  r.allow_keys(m, key, {"file", "scale", "translate", "vertices", "faces", "name", "flat_angle"});
+  TriangleMesh mesh;
+  if (m["file"]) {
+    if (m["vertices"] || m["faces"])
+      r.fail(key, "takes either a file or vertices and faces, not both", m);
+    const std::string rel = r.text(m["file"], key + ".file");
+    const std::filesystem::path path = std::filesystem::path(r.file()).parent_path() / rel;
+    if (const std::string problem = input_file_problem(path, kMaxMeshFileBytes); !problem.empty())
+      r.fail(key + ".file", fmt::format("'{}' {}", path.string(), problem), m["file"]);
+    try {
+      mesh = read_stl(path);
+    } catch (const StlError& e) {
+      r.fail(key + ".file", e.what(), m["file"]);
+    }
+    double scale = 1.0;
+    if (const YAML::Node sc = m["scale"]) {
+      scale = positive(r, sc, key + ".scale");
+      if (!std::isfinite(scale))
+        r.fail(key + ".scale", "must be finite", sc);
+    }
+    const Vec3 shift =
+        m["translate"] ? r.vector3(m["translate"], key + ".translate") : Vec3::Zero();
+    for (Vec3& v : mesh.vertices)
+      v = scale * v + shift;
+  } else {
+    if (m["scale"] || m["translate"])
+      r.fail(key, "scale and translate apply to a mesh read from a file", m);
+    const YAML::Node vs = r.child(m, key, "vertices"), fs = r.child(m, key, "faces");
+    if (!vs.IsSequence() || vs.size() < 3)
+      r.fail(key + ".vertices", "must be a list of at least three [x, y, z], m", vs);
+    for (std::size_t k = 0; k < vs.size(); ++k)
+      mesh.vertices.push_back(r.vector3(vs[k], fmt::format("{}.vertices[{}]", key, k)));
+    if (!fs.IsSequence() || fs.size() == 0)
+      r.fail(key + ".faces", "must be a list of [i, j, k], indices into vertices from 0", fs);
+    for (std::size_t k = 0; k < fs.size(); ++k) {
+      const std::string fk = fmt::format("{}.faces[{}]", key, k);
+      if (!fs[k].IsSequence() || fs[k].size() != 3)
+        r.fail(fk, "must be [i, j, k], three indices into vertices from 0", fs[k]);
+      std::array<std::uint32_t, 3> f{};
+      for (std::size_t c = 0; c < 3; ++c) {
+        const double v = r.number(fs[k][c], fmt::format("{}[{}]", fk, c));
+        if (!(v >= 0.0 && v < static_cast<double>(mesh.vertices.size())) || v != std::floor(v))
+          r.fail(fk,
+                 fmt::format("index {} is not one of the {} vertices (0 to {})", v,
+                             mesh.vertices.size(), mesh.vertices.size() - 1),
+                 fs[k]);
+        f[c] = static_cast<std::uint32_t>(v);
+      }
+      mesh.faces.push_back(f);
+    }
+    mesh.source = "inline";
+    // Equal coordinates are one vertex, as in a file: the mesh then knows which faces meet.
+    std::vector<Vec3> corners;
+    for (const auto& f : mesh.faces)
+      for (std::uint32_t v : f)
+        corners.push_back(mesh.vertices[v]);
+    mesh.vertices.clear();
+    mesh.faces.clear();
+    weld_corners(corners, mesh);
+  }
+  // Far beyond any scene's size, a face's cross product overflows (its normal would be lost).
+  for (std::size_t k = 0; k < mesh.vertices.size(); ++k)
+    if (!(mesh.vertices[k].cwiseAbs().maxCoeff() <= 1e9))
+      r.fail(key,
+             fmt::format("vertex {} ({}, {}, {}) is not finite or more than 1e9 m out (after scale "
+                         "and translate)",
+                         k, mesh.vertices[k].x(), mesh.vertices[k].y(), mesh.vertices[k].z()),
+             m);
+  // A face must span an area: its normal comes from its corners.
+  for (std::size_t k = 0; k < mesh.faces.size(); ++k) {
+    const auto& f = mesh.faces[k];
+    const Vec3 &a = mesh.vertices[f[0]], &b = mesh.vertices[f[1]], &c = mesh.vertices[f[2]];
+    const double longest =
+        std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+    if (!((b - a).cross(c - a).norm() > 1e-12 * longest))
+      r.fail(key,
+             fmt::format("face {} has no area: its corners ({}, {}, {}), ({}, {}, {}), ({}, {}, "
+                         "{}) are {}",
+                         k, a.x(), a.y(), a.z(), b.x(), b.y(), b.z(), c.x(), c.y(), c.z(),
+                         f[0] == f[1] || f[1] == f[2] || f[0] == f[2] || a == b || b == c || a == c
+                             ? "not distinct"
+                             : "in a line"),
+             m);
+  }
+  mesh.name = m["name"] ? r.text(m["name"], key + ".name") : default_name;
+  if (const YAML::Node fa = m["flat_angle"]) {
+    mesh.flat_angle = r.number(fa, key + ".flat_angle");
+    if (!(mesh.flat_angle >= 1e-6 && mesh.flat_angle < 0.1))
+      r.fail(key + ".flat_angle",
+             fmt::format("must be at least 1e-6 and below 0.1 rad (a kink flatter than it counts "
+                         "as flat; below 1e-6 the rounding of a flat mesh's corners is a kink), "
+                         "got {}",
+                         mesh.flat_angle),
+             fa);
+  }
+  return mesh;
+}
+
 void read_walls(const YamlReader& r, const YAML::Node& n, Scene& s) {
   if (!n.IsSequence())
-    r.fail("walls", "must be a list of {box: ...}, {plane: ...} or {cylinder: ...}", n);
+    r.fail("walls", "must be a list of {box: ...}, {plane: ...}, {cylinder: ...} or {mesh: ...}",
+           n);
   for (std::size_t i = 0; i < n.size(); ++i) {
     const std::string key = fmt::format("walls[{}]", i);
-    r.allow_keys(n[i], key, {"box", "plane", "cylinder"});
+    r.allow_keys(n[i], key, {"box", "plane", "cylinder", "mesh"});
     if (n[i].size() != 1)
-      r.fail(key, "must hold exactly one of 'box', 'plane' or 'cylinder'", n[i]);
+      r.fail(key, "must hold exactly one of 'box', 'plane', 'cylinder' or 'mesh'", n[i]);
     if (const YAML::Node c = n[i]["cylinder"]) {
       s.cylinders.push_back(read_cylinder(r, c, key + ".cylinder", key));
+    } else if (const YAML::Node m = n[i]["mesh"]) {
+      s.meshes.push_back(read_mesh(r, m, key + ".mesh", key));
     } else if (const YAML::Node b = n[i]["box"]) {
       r.allow_keys(b, key + ".box", {"min", "max"});
       const Vec3 lo = r.vector3(r.child(b, key + ".box", "min"), key + ".box.min");
@@ -841,7 +953,7 @@ void read_insert(const YamlReader& r, const YAML::Node& n, Scene& s, const Scene
     }
     try {
       std::vector<ParticleSpec> placed =
-          insert_particles(spec, s.particles, s.walls, s.periodic, s.cylinders);
+          insert_particles(spec, s.particles, s.walls, s.periodic, s.cylinders, s.meshes);
       inserted += static_cast<long>(placed.size());
       s.particles.insert(s.particles.end(), placed.begin(), placed.end());
     } catch (const InsertionError& e) {
@@ -1056,6 +1168,17 @@ void fill_fingerprint(const YAML::Node& root, Scene& s) {
                           p.fixed ? ";fixed" : ""),
               h);
   s.fingerprint.emplace_back("particles", h);
+  // A mesh file's triangles count by their loaded corners (after scale and translate): a resumed
+  // run's wall histories are keyed by triangle.
+  std::uint64_t m = fnv1a("meshes");
+  for (const TriangleMesh& mesh : s.meshes)
+    for (const auto& f : mesh.faces)
+      for (std::uint32_t v : f)
+        m = fnv1a(fmt::format("{:a},{:a},{:a};", mesh.vertices[v].x(), mesh.vertices[v].y(),
+                              mesh.vertices[v].z()),
+                  m);
+  if (!s.meshes.empty())
+    s.fingerprint.emplace_back("meshes", m);
   std::sort(s.fingerprint.begin(), s.fingerprint.end());
 }
 
@@ -1199,6 +1322,10 @@ void check_periodic(const Scene& s) {
                                 "plane across a periodic axis would cut the box; make the wall "
                                 "parallel to {} or the axis not periodic",
                                 shown(w.name), w.normal[a], names[a], names[a]));
+    if (!s.meshes.empty())
+      r.fail(key, fmt::format("mesh wall '{}' with a periodic axis: meshes are not repeated "
+                              "across the periodic faces (not supported yet)",
+                              shown(s.meshes.front().name)));
     for (const CylinderWall& c : s.cylinders)
       if (std::abs(c.axis[a]) < 1.0 - 1e-12)
         r.fail(key,

@@ -308,7 +308,8 @@ std::vector<Vec3> clip_plane_to_box(const PlaneWall& wall, const Vec3& lo, const
 }
 
 void VtkSeriesWriter::write_walls(const std::vector<PlaneWall>& walls, const Particles& p,
-                                  const std::vector<CylinderWall>& cylinders) {
+                                  const std::vector<CylinderWall>& cylinders,
+                                  const std::vector<TriangleMesh>& meshes) {
   // The box to draw in: the particles with a margin of a few radii, reaching every wall; along
   // an axis-aligned wall's normal it stops at that wall, so the faces of a box are drawn exactly.
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max()), hi = -lo;
@@ -326,7 +327,12 @@ void VtkSeriesWriter::write_walls(const std::vector<PlaneWall>& walls, const Par
     lo = lo.cwiseMin(c.point);
     hi = hi.cwiseMax(c.point);
   }
-  if (p.size() == 0 && walls.empty() && cylinders.empty())
+  for (const TriangleMesh& m : meshes)
+    for (const Vec3& v : m.vertices) {
+      lo = lo.cwiseMin(v);
+      hi = hi.cwiseMax(v);
+    }
+  if (p.size() == 0 && walls.empty() && cylinders.empty() && meshes.empty())
     return;
   const double margin = r_max > 0.0 ? 3.0 * r_max : 1.0;
   lo.array() -= margin;
@@ -428,6 +434,19 @@ void VtkSeriesWriter::write_walls(const std::vector<PlaneWall>& walls, const Par
       index->InsertNextValue(static_cast<int>(walls.size() + k));
       const Vec3 w = c.surface_velocity(0.25 * (q[0] + q[1] + q[2] + q[3]));
       surface->InsertNextTuple3(w.x(), w.y(), w.z());
+    }
+  }
+  // The meshes as they are, their triangles numbered on from the cylinders.
+  int next = static_cast<int>(walls.size() + cylinders.size());
+  for (const TriangleMesh& m : meshes) {
+    const vtkIdType first = points->GetNumberOfPoints();
+    for (const Vec3& v : m.vertices)
+      points->InsertNextPoint(v.x(), v.y(), v.z());
+    for (const auto& f : m.faces) {
+      const vtkIdType ids[3] = {first + f[0], first + f[1], first + f[2]};
+      polys->InsertNextCell(3, ids);
+      index->InsertNextValue(next++);
+      surface->InsertNextTuple3(0.0, 0.0, 0.0);
     }
   }
   vtkNew<vtkPolyData> data;

@@ -38,11 +38,13 @@ public:
   void write_contacts(double time, const Particles& p, const ContactNetwork& network);
   // The walls: each plane a polygon, clipped to the box around the walls and particles; each
   // cylinder a band of kCylinderSides quads as long as the particles reach along its axis (with a
-  // margin). Cell data: wall_index (planes, then cylinders, as in the contact network) and
-  // surface_velocity (a belt's, a turning cylinder's at the quad's centre), m/s.
+  // margin); each mesh its triangles. Cell data: wall_index (planes, then cylinders, then each
+  // mesh triangle, as in the contact network) and surface_velocity (a belt's, a turning
+  // cylinder's at the quad's centre), m/s.
   static constexpr int kCylinderSides = 64;
   void write_walls(const std::vector<PlaneWall>& walls, const Particles& p,
-                   const std::vector<CylinderWall>& cylinders = {});
+                   const std::vector<CylinderWall>& cylinders = {},
+                   const std::vector<TriangleMesh>& meshes = {});
 
   const std::string& folder() const { return folder_; }
   std::string collection_path() const;

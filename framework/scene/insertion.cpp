@@ -202,7 +202,9 @@ std::vector<ParticleSpec> insert_particles(const InsertSpec& spec,
                                            const std::vector<ParticleSpec>& existing,
                                            const std::vector<PlaneWall>& walls,
                                            const PeriodicBox& box,
-                                           const std::vector<CylinderWall>& cylinders) {
+                                           const std::vector<CylinderWall>& cylinders,
+                                           const std::vector<TriangleMesh>& meshes) {
+  const TriangleWalls triangles(meshes);
   const InsertRegion& g = spec.region;
   InsertionRandom random(spec.seed);
   // The radii first, so that the count of a solid fraction does not depend on placement.
@@ -320,7 +322,8 @@ std::vector<ParticleSpec> insert_particles(const InsertSpec& spec,
           std::all_of(walls.begin(), walls.end(),
                       [&](const PlaneWall& w) { return w.distance(x) >= r; }) &&
           std::all_of(cylinders.begin(), cylinders.end(),
-                      [&](const CylinderWall& c) { return c.signed_distance(x) >= r; });
+                      [&](const CylinderWall& c) { return c.signed_distance(x) >= r; }) &&
+          triangles.distance(x) >= r;
       if (!clear || overlaps_any(x, r))
         continue;
       grid.add(x, r);

@@ -89,8 +89,8 @@ double draw_radius(const SizeDistribution& d, InsertionRandom& random);
 // The particles of one block: the radii drawn first (a count, or until their volume reaches
 // solid_fraction x the region's volume), then placed largest first, each at the first of up to
 // `attempts` uniform positions in the region where it overlaps none of `existing`, of the
-// particles placed before it, or of `walls` and `cylinders` (and lies on the inner side of every
-// wall). Throws
+// particles placed before it, or of `walls`, `cylinders` and `meshes` (and lies on the inner side
+// of every wall). Throws
 // InsertionError when a particle finds no place. With periodic axes in `box`, a position is
 // also tested at its images across the faces it is near, so no two particles overlap through a
 // face.
@@ -98,6 +98,7 @@ std::vector<ParticleSpec> insert_particles(const InsertSpec& spec,
                                            const std::vector<ParticleSpec>& existing,
                                            const std::vector<PlaneWall>& walls,
                                            const PeriodicBox& box = {},
-                                           const std::vector<CylinderWall>& cylinders = {});
+                                           const std::vector<CylinderWall>& cylinders = {},
+                                           const std::vector<TriangleMesh>& meshes = {});
 
 } // namespace vdem

@@ -39,7 +39,8 @@ bool scene_has_pair_contacts(const Scene& scene) {
 }
 
 bool scene_has_contacts(const Scene& scene) {
-  return !scene.walls.empty() || !scene.cylinders.empty() || scene_has_pair_contacts(scene);
+  return !scene.walls.empty() || !scene.cylinders.empty() || !scene.meshes.empty() ||
+         scene_has_pair_contacts(scene);
 }
 
 bool scene_has_moving_surfaces(const Scene& scene) {
@@ -133,6 +134,16 @@ FallBound::FallBound(const Scene& scene) {
   for (const CylinderWall& c : scene.cylinders)
     if (c.inside && std::abs(c.axis.dot(down_)) < 1e-12)
       bases_.push_back({down_.dot(c.point) + c.radius, -1.0});
+  for (const TriangleMesh& m : scene.meshes)
+    for (const Vec3& v : m.vertices)
+      mesh_lowest_ = std::max(mesh_lowest_, down_.dot(v));
+}
+
+double FallBound::contact_drop(const Vec3& x0, double r) const {
+  const double d = drop(x0, r);
+  if (!std::isinf(d) || std::isinf(mesh_lowest_))
+    return d;
+  return std::max(0.0, mesh_lowest_ + r - down_.dot(x0));
 }
 
 double FallBound::drop(const Vec3& x0, double r) const {
@@ -150,7 +161,7 @@ double max_drop(const Scene& scene, const Vec3& x0, double r) {
 
 namespace {
 double falling_speed(const Scene& scene, const FallBound& fall, const ParticleSpec& ps) {
-  const double drop = fall.drop(ps.position, ps.radius);
+  const double drop = fall.contact_drop(ps.position, ps.radius);
   const double h = std::isfinite(drop) ? drop : 0.0;
   // A spin's energy may turn into translation through friction: (1/2) I w^2 = (1/2) m (0.4 r^2
   // w^2).
@@ -205,7 +216,7 @@ std::vector<LimitingContact> limiting_contacts(const Scene& scene) {
   if (scene.particles.empty())
     return out;
   const Particles p = make_particles(scene);
-  const bool walls = !scene.walls.empty() || !scene.cylinders.empty(),
+  const bool walls = !scene.walls.empty() || !scene.cylinders.empty() || !scene.meshes.empty(),
              pairs = scene_has_pair_contacts(scene);
   const FallBound fall(scene);
   double fastest = 0.0; // any two particles can meet at the sum of their speeds

@@ -4,6 +4,7 @@
 #include "contact/contact_law.hpp"
 #include "scene/scene.hpp"
 
+#include <limits>
 #include <vector>
 
 namespace vdem {
@@ -41,6 +42,11 @@ public:
   explicit FallBound(const Scene& scene);
   double drop(const Vec3& x0, double r) const;
   bool bounded() const { return !bases_.empty() || g_ == 0.0; }
+  // The drop before a particle's last possible wall contact: drop(), or where the planes do not
+  // bound the fall, down to the lowest corner of any mesh (a particle further down can touch no
+  // mesh, and no plane is below it). It bounds the speed at a contact, not the fall: a particle
+  // may fall off a mesh's edge.
+  double contact_drop(const Vec3& x0, double r) const;
 
 private:
   struct Basis {
@@ -48,6 +54,7 @@ private:
     double per_radius; // -sum y_k
   };
   std::vector<Basis> bases_;
+  double mesh_lowest_ = -std::numeric_limits<double>::infinity(); // of down . x over mesh corners
   Vec3 down_ = Vec3::Zero();
   double g_ = 0.0;
 };

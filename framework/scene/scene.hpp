@@ -10,6 +10,7 @@
 #include "walls/cylinder.hpp"
 #include "walls/outlet.hpp"
 #include "walls/plane.hpp"
+#include "walls/triangle_mesh.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -176,6 +177,8 @@ struct Scene {
   ContactSpec contact;
   std::vector<PlaneWall> walls;
   std::vector<CylinderWall> cylinders; // cylinder walls; their indices follow the planes'
+  // Triangle mesh walls (walls/triangle_mesh.hpp); their triangles' indices follow the cylinders'.
+  std::vector<TriangleMesh> meshes;
   // Regions that take particles out of the run after each step (walls/outlet.hpp); none by
   // default.
   std::vector<Outlet> outlets;

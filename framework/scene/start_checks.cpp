@@ -58,6 +58,7 @@ void check_representable(const Scene& s) {
 
 void check_initial_overlaps(const Scene& s) {
   const bool allow = s.allow_initial_overlap;
+  const TriangleWalls triangles(s.meshes);
   for (std::size_t i = 0; i < s.particles.size(); ++i) {
     const ParticleSpec& p = s.particles[i];
     const std::string key = fmt::format("particles[{}].position", i);
@@ -82,6 +83,13 @@ void check_initial_overlaps(const Scene& s) {
             fmt::format("overlaps cylinder '{}' at start by {:.6g} m (distance {} < radius {}); {}",
                         shown(w.name), p.radius - d, d, p.radius, kAllowOverlap));
     }
+    if (!allow && !triangles.empty())
+      if (const auto [d, t] = triangles.nearest(p.position); d < p.radius)
+        fail(s, key,
+             fmt::format("overlaps mesh '{}' at start by {:.6g} m (distance {} < radius {} to its "
+                         "triangle {}); {}",
+                         shown(s.meshes[triangles.mesh_of(t)].name), p.radius - d, d, p.radius,
+                         t - triangles.first_of_mesh(triangles.mesh_of(t)), kAllowOverlap));
   }
   if (allow || !scene_has_pair_contacts(s))
     return; // particles that never meet may start anywhere

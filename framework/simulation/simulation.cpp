@@ -33,6 +33,8 @@ std::unique_ptr<ForceField> make_force_field(const Scene& scene, double dt) {
         resolve_threads(scene), dt);
     if (!scene.cylinders.empty())
       forces->set_cylinders(scene.cylinders);
+    if (!scene.meshes.empty())
+      forces->set_meshes(scene.meshes);
     if (scene.periodic.any())
       forces->set_periodic(scene.periodic);
     return forces;

@@ -31,6 +31,10 @@ variants:
     # The force is clamped at zero (LIGGGHTS limitForce, LAMMPS limit_damping): the particle
     # leaves before the overlap closes, against the exact clamped solution (README).
     end_of_contact: clamp
+  mesh_floor:
+    # The floor a triangulated mesh read from an STL file: 128 triangles, the sphere landing on
+    # the vertex at the floor's centre where eight of them meet (README).
+    floor_mesh: data/meshes/dem02_floor.stl
   mfix:
     integrator: adams_bashforth_mfix
     time_step: {rule: mfix}

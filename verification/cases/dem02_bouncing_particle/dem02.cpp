@@ -3,6 +3,7 @@
 #include "harness/case_config.hpp"
 #include "harness/mfix_table.hpp"
 #include "io/scene_yaml.hpp"
+#include "io/stl_reader.hpp"
 #include "probes/apex_probe.hpp"
 #include "simulation/simulation.hpp"
 
@@ -28,6 +29,9 @@ struct Variant {
   EndOfContact end_of_contact; // the exact solution follows the same choice
   double tolerance;            // error_vs_exact_percent, or vs_mfix_percent with a table
   std::string reference_table; // MFIX's published table; empty: compare with the exact solution
+  // An STL file whose triangles replace the floor plane (they must lie in it); empty: the plane.
+  std::string floor_mesh;
+  std::string name;
 };
 
 // "5e4" for 5.0e4: short labels for messages.
@@ -89,8 +93,10 @@ public:
     s.contact.end_of_contact = v.end_of_contact;
     s.outputs = {}; // the verification writes no trajectory
     validate_scene(s);
-    floor_of(s);
-    return [this, point, v, s] { return execute(point, v, s); };
+    const PlaneWall floor = floor_of(s);
+    if (!v.floor_mesh.empty())
+      triangulate_floor(s, v);
+    return [this, point, v, s, floor] { return execute(point, v, s, floor); };
   }
 
   bool has_sweep_checks() const override { return true; }
@@ -162,6 +168,9 @@ private:
     else
       throw InputError(c_.file(), "variants." + name + ".end_of_contact",
                        fmt::format("must be 'pull' or 'clamp', got '{}'", end));
+    v.name = name;
+    if (c_.has(name, "floor_mesh"))
+      v.floor_mesh = c_.data_file(name, "floor_mesh");
     if (c_.has(name, "reference_table")) {
       v.reference_table = c_.data_file(name, "reference_table");
       v.tolerance = c_.tolerance(name, "vs_mfix_percent");
@@ -177,10 +186,31 @@ private:
     throw InputError(s.source, "walls", "DEM02 needs a floor: a wall whose normal points up");
   }
 
-  PointResult execute(const Point& point, const Variant& v, const Scene& s) const {
+  // The floor plane replaced by the variant's mesh, which must lie in it.
+  void triangulate_floor(Scene& s, const Variant& v) const {
+    const std::string key = "variants." + v.name + ".floor_mesh";
+    const PlaneWall* plane = floor_wall(s);
+    TriangleMesh mesh;
+    try {
+      mesh = read_stl(v.floor_mesh);
+    } catch (const StlError& e) {
+      throw InputError(c_.file(), key, e.what());
+    }
+    for (const Vec3& x : mesh.vertices)
+      if (std::abs(plane->signed_distance(x)) > 1e-12)
+        throw InputError(c_.file(), key,
+                         fmt::format("vertex ({}, {}, {}) of '{}' is not in the floor plane", x.x(),
+                                     x.y(), x.z(), v.floor_mesh));
+    mesh.name = plane->name;
+    s.walls.erase(s.walls.begin() + (plane - s.walls.data()));
+    s.meshes.push_back(std::move(mesh));
+    validate_scene(s);
+  }
+
+  PointResult execute(const Point& point, const Variant& v, const Scene& s,
+                      const PlaneWall& floor) const {
     const double k = s.contact.k_n_wall, e = s.contact.e_n_wall;
     const Particles initial = make_particles(s);
-    const PlaneWall& floor = floor_of(s);
     const double r = initial.radius[0];
     const double h0 = floor.signed_distance(initial.position[0]);
 

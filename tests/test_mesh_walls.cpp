@@ -264,7 +264,8 @@ class MeshBounce : public ::testing::TestWithParam<BounceCase> {};
 // pushes that drift outwards: measured 2.7e-12 m and 4.7e-11 m/s apart (linear), 2.7e-12 m and
 // 1.6e-10 m/s (Hertz, event_rk4 included). Bounds 1e-11 m and 1e-9 m/s.
 TEST_P(MeshBounce, IsTheBounceOnThePlane) {
-  const auto& [law, integrator] = GetParam();
+  // Not a structured binding: clang 14 (the sanitizer build) cannot capture one in a lambda.
+  const std::string law = std::get<0>(GetParam()), integrator = std::get<1>(GetParam());
   const std::string contact = law == "linear" ? "{k_n: 1.0e5, e_n: 0.8}" : "{law: hertz, e_n: 0.8}";
   const Vec3 x0(0.0, 0.0, 0.02);
   const auto trace = [&](bool mesh) {

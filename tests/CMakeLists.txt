@@ -14,6 +14,7 @@ add_executable(vdem_unit_tests
   test_material_pairs.cpp
   test_mesh_walls.cpp
   test_moving_walls.cpp
+  test_wall_motion.cpp
   test_friction.cpp
   test_damping.cpp
   test_energy.cpp
@@ -350,6 +351,16 @@ add_test(NAME scenes.mesh_hopper
           $<TARGET_FILE:vdem> ${PROJECT_SOURCE_DIR}/data/scenes/mesh_hopper.yaml
           ${CMAKE_CURRENT_BINARY_DIR}/mesh_hopper)
 set_tests_properties(scenes.mesh_hopper PROPERTIES LABELS unit TIMEOUT 600)
+
+# The example scene of moving walls: 300 spheres in a box whose floor vibrates at Gamma = 3,
+# stirred by a turning paddle (a mesh), run for 0.4 s; the walls are a series of their own
+# (walls.pvd) and their work is in the energy balance (doc/physics.md section 23).
+add_test(NAME scenes.vibrated_bed
+  COMMAND ${CMAKE_COMMAND}
+          "-DCOMMAND=$<TARGET_FILE:vdem>;run;${PROJECT_SOURCE_DIR}/data/scenes/vibrated_bed.yaml;--output-dir;${CMAKE_CURRENT_BINARY_DIR}/vibrated_bed"
+          -DEXPECT_CODE=0 "-DEXPECT_STDOUT=walls.pvd.*and 290 more particles.*fed in by moving wall surfaces.*41 VTK frames"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
+set_tests_properties(scenes.vibrated_bed PROPERTIES LABELS unit TIMEOUT 300)
 
 # The fuzzers' dictionary lists the scene keys io/scene_yaml.cpp allows, regenerated from it
 # (tools/fuzz/make_dict.py): a key added to the loader and not to fuzz/scene.dict fails here.

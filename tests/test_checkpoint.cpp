@@ -203,6 +203,26 @@ TEST(Checkpoint, FrictionalBedResumesBitIdenticallyWithItsHistoryAndSpins) {
                                    fmt::format("friction_bed_{}", integ), 1500, true);
 }
 
+// Moving walls stand where their motion has taken them at the restored time: a bed on a floor
+// vibrating at Gamma = 3 (the floor at 40 Hz, 0.5 mm) under a lid of one triangle turning
+// about the vertical resumes to the bit, for every integrator (event_rk4 poses the walls at each
+// of its stages), its list rebuilt as the walls travel.
+TEST(Checkpoint, ABedOnMovingWallsResumesBitIdentically) {
+  const std::string walls =
+      "walls: [{plane: {point: [0, 0, 0], normal: [0, 0, 1], motion: {amplitude: [0, 0, "
+      "0.0005], frequency: 40}}}, {plane: {point: [0, 0, 0], normal: [1, 0, 0]}}, {plane: "
+      "{point: [0.01, 0, 0], normal: [-1, 0, 0]}}, {plane: {point: [0, 0, 0], normal: [0, 1, "
+      "0]}}, {plane: {point: [0, 0.01, 0], normal: [0, -1, 0]}}, {mesh: {vertices: [[0, 0, "
+      "0.0099], [0.01, 0, 0.0099], [0, 0.01, 0.0099]], faces: [[0, 1, 2]], motion: "
+      "{angular_velocity: [0, 0, 30], center: [0.005, 0.005, 0]}}}]";
+  for (const char* integ : kIntegrators) {
+    std::string yaml = bed_scene(integ, 40);
+    const std::string box = "walls: [{box: {min: [0, 0, 0], max: [0.01, 0.01, 0.01]}}]";
+    yaml.replace(yaml.find(box), box.size(), walls);
+    expect_resume_is_bit_identical(yaml, fmt::format("moving_walls_{}", integ), 1500, true);
+  }
+}
+
 // Periodic boundaries: positions are wrapped where the list is rebuilt, so a resumed run must
 // rebuild the list the saved one had (at its build positions) to wrap at the same steps. For
 // every integrator (event_rk4 wraps after its steps), frictionless and with friction's history

@@ -73,10 +73,13 @@ public:
       plates_ = plates_ || w.opening > 0.0;
       if (w.opening > 0.0) // a plate's distance rounds with its point and opening
         max_abs_offset_ = std::max(max_abs_offset_, w.point.cwiseAbs().sum() + w.opening);
+      start_points_.push_back(w.point);
+      note_motion(w.motion);
     }
     // The velocity in the plane only (its normal part would move the plane itself).
     for (const PlaneWall& w : walls_)
       surface_velocity_.push_back(w.surface_velocity - w.surface_velocity.dot(w.normal) * w.normal);
+    wall_velocity_.assign(walls_.size(), Vec3::Zero());
   }
   virtual ~ForceField() = default;
   ForceField(const ForceField&) = delete;
@@ -175,10 +178,14 @@ public:
   // history keys, ContactNetwork::walls' j) run over the planes, then the cylinders.
   void set_cylinders(std::vector<CylinderWall> cylinders) {
     cylinders_ = std::move(cylinders);
+    start_points_.resize(walls_.size());
     for (const CylinderWall& c : cylinders_) {
       max_abs_offset_ = std::max(max_abs_offset_, c.point.cwiseAbs().sum() + c.radius);
       moving_ = moving_ || c.angular_velocity != 0.0;
+      start_points_.push_back(c.point);
+      note_motion(c.motion);
     }
+    wall_velocity_.assign(first_triangle(), Vec3::Zero());
     clearance2_.clear();
   }
   const std::vector<CylinderWall>& cylinders() const { return cylinders_; }
@@ -187,6 +194,13 @@ public:
   void set_meshes(const std::vector<TriangleMesh>& meshes) {
     triangles_ = TriangleWalls(meshes);
     max_abs_offset_ = std::max(max_abs_offset_, 3.0 * triangles_.max_abs_coordinate());
+    mesh_motion_.clear();
+    for (const TriangleMesh& m : meshes)
+      note_motion(m.motion);
+    if (std::any_of(meshes.begin(), meshes.end(),
+                    [](const TriangleMesh& m) { return m.motion.moves(); }))
+      for (const TriangleMesh& m : meshes)
+        mesh_motion_.push_back(m.motion);
     clearance2_.clear();
   }
   const TriangleWalls& triangles() const { return triangles_; }
@@ -194,6 +208,17 @@ public:
   std::size_t first_triangle() const { return planes_.size() + cylinders_.size(); }
   std::size_t wall_count() const { return first_triangle() + triangles_.size(); }
   const Vec3& gravity() const { return gravity_; }
+
+  // Walls that move (a motion, walls/motion.hpp) stand where they are at time t from now on:
+  // the engine sets the time of each evaluation (a stage's, within a step) before it. Nothing
+  // to do in a scene whose walls stand still.
+  void set_time(double t) {
+    if (geometry_moves_) [[unlikely]]
+      move_walls(t);
+  }
+  // Whether some wall moves as a whole (not only its surface, as a belt's).
+  bool walls_move() const { return geometry_moves_; }
+  double time() const { return time_; }
 
   // Periodic boundaries (neighbor/periodic_box.hpp): pairs meet through the box's faces. The
   // particles are wrapped back into the box only where the pair list is rebuilt anyway, since
@@ -285,25 +310,83 @@ protected:
     return walls_[w].opening > 0.0 ? walls_[w].overlap(x, r) : overlap(planes_[w], x, r);
   }
   Vec3 wall_surface_velocity(std::size_t w, const Vec3& c) const {
-    const std::size_t np = planes_.size();
-    if (w >= first_triangle())
-      return Vec3::Zero(); // meshes stand still
-    return w < np ? surface_velocity_[w] : cylinders_[w - np].surface_velocity(c);
+    const std::size_t np = planes_.size(), nf = first_triangle();
+    if (w >= nf) // a mesh at rest, or its motion's velocity at c
+      return mesh_motion_.empty() ? Vec3::Zero()
+                                  : mesh_motion_[triangles_.mesh_of(w - nf)].velocity_at(c, time_);
+    return (w < np ? surface_velocity_[w] : cylinders_[w - np].surface_velocity(c)) +
+           wall_velocity_[w];
+  }
+  // The velocity at x of wall w's motion (its geometry's, not a belt's surface's), m/s.
+  Vec3 wall_body_velocity(std::size_t w, const Vec3& x) const {
+    const std::size_t nf = first_triangle();
+    if (w < nf)
+      return wall_velocity_[w];
+    return mesh_motion_.empty() ? Vec3::Zero()
+                                : mesh_motion_[triangles_.mesh_of(w - nf)].velocity_at(x, time_);
   }
   // The angular velocity of wall w's surface (a turning cylinder's), rad/s: the rolling laws
   // take the particle's spin relative to it.
   Vec3 wall_spin(std::size_t w) const {
-    const std::size_t np = planes_.size();
-    return w < np || w >= first_triangle()
-               ? Vec3::Zero()
-               : Vec3(cylinders_[w - np].angular_velocity * cylinders_[w - np].axis);
+    const std::size_t np = planes_.size(), nf = first_triangle();
+    if (w >= nf)
+      return mesh_motion_.empty() ? Vec3::Zero()
+                                  : mesh_motion_[triangles_.mesh_of(w - nf)].angular_velocity;
+    return w < np ? Vec3::Zero()
+                  : Vec3(cylinders_[w - np].angular_velocity * cylinders_[w - np].axis);
   }
   // The clearance after a wall pass over particle i at x with smallest gap `gap`; the overlap
   // formula's rounding is below 1e-15 of the magnitudes in it.
+  // Where walls move, a gap closes without the particle moving: no clearance is kept.
   void set_clearance(std::size_t i, const Vec3& x, double r, double gap) {
     const double clearance = gap - 1e-12 * (r + max_abs_offset_ + x.cwiseAbs().sum());
     measured_at_[i] = x;
-    clearance2_[i] = clearance > 0.0 ? clearance * clearance : -1.0;
+    clearance2_[i] = clearance > 0.0 && !geometry_moves_ ? clearance * clearance : -1.0;
+  }
+
+  // A motion's wall: the engine must pose it at each evaluation's time.
+  void note_motion(const WallMotion& m) {
+    if (!m.moves())
+      return;
+    geometry_moves_ = moving_ = true;
+  }
+  // set_time's work: each moving wall posed at t from its pose at t = 0, and its velocity.
+  [[gnu::noinline]] void move_walls(double t) {
+    time_ = t;
+    wall_velocity_.resize(first_triangle(), Vec3::Zero());
+    for (std::size_t w = 0; w < walls_.size(); ++w)
+      if (const WallMotion& m = walls_[w].motion; m.moves()) {
+        walls_[w].point = start_points_[w] + m.displacement(t);
+        planes_[w].offset = planes_[w].normal.dot(walls_[w].point);
+        wall_velocity_[w] = m.translational_velocity(t);
+      }
+    for (std::size_t k = 0; k < cylinders_.size(); ++k)
+      if (const WallMotion& m = cylinders_[k].motion; m.moves()) {
+        cylinders_[k].point = start_points_[walls_.size() + k] + m.displacement(t);
+        wall_velocity_[walls_.size() + k] = m.translational_velocity(t);
+      }
+    if (!mesh_motion_.empty())
+      triangles_.move_to(mesh_motion_, t);
+  }
+  // A bound on how far any point of a moving wall has moved between times t0 and t1, m: its
+  // translation's net displacement, and a rotation's angle times the mesh's reach about its
+  // centre (a chord is shorter than its arc).
+  double wall_travel(double t0, double t1) const {
+    double travel = 0.0;
+    const auto add = [&](const WallMotion& m, double radius) {
+      if (!m.moves())
+        return;
+      const double angle = m.angular_velocity.norm() * std::abs(t1 - t0);
+      travel = std::max(travel, (m.displacement(t1) - m.displacement(t0)).norm() +
+                                    std::min(angle, 2.0) * radius);
+    };
+    for (const PlaneWall& w : walls_)
+      add(w.motion, 0.0);
+    for (const CylinderWall& c : cylinders_)
+      add(c.motion, 0.0);
+    for (std::size_t m = 0; m < mesh_motion_.size(); ++m)
+      add(mesh_motion_[m], triangles_.radius_about_center(m));
+    return travel;
   }
 
   std::vector<PlaneWall> walls_;
@@ -311,6 +394,13 @@ protected:
   std::vector<Vec3> surface_velocity_; // each plane's surface velocity, in its plane
   std::vector<CylinderWall> cylinders_;
   TriangleWalls triangles_;
+  // Moving walls (a motion): the planes' and cylinders' points at t = 0, their translations'
+  // velocities at time_ (zero for the others), the meshes' motions (empty if none moves).
+  std::vector<Vec3> start_points_, wall_velocity_;
+  std::vector<WallMotion> mesh_motion_;
+  bool geometry_moves_ = false; // some wall has a motion
+  double time_ = 0.0;           // the time the walls stand at (set_time)
+  double built_time_ = 0.0;     // time_ where the wall candidates were last found
   // Whether any wall's surface moves: the contact loops test this, not each velocity.
   bool moving_ = false;
   bool plates_ = false; // whether any plane has an opening (PlaneWall::opening)
@@ -569,6 +659,8 @@ private:
   // Where the list is about to be rebuilt: the particles back into the box first (an
   // event-locating scheme's frozen stages rebuild without this, from positions as they are).
   [[gnu::noinline]] void refresh_lists_wrapping(Particles& p) {
+    if (geometry_moves_)
+      invalidate_if_walls_moved();
     if (search_->update_wrapping(p, threads_))
       after_rebuild(p);
   }
@@ -641,9 +733,9 @@ private:
     g.relative_velocity = v;
     if (rotating(p))
       g.relative_velocity += s.cross(-g.lever_i * g.normal);
-    if constexpr (kTangential)
-      if (moving_) [[unlikely]]
-        g.relative_velocity -= wall_surface_velocity(w, x - g.lever_i * g.normal);
+    // A wall that moves as a whole also moves along its normal: then the dashpot sees it too.
+    if (moving_ && (kTangential || geometry_moves_)) [[unlikely]]
+      g.relative_velocity -= wall_surface_velocity(w, x - g.lever_i * g.normal);
     g.pair = wall_pair(p, i);
     if constexpr (Model::has_rolling) {
       g.rolling_velocity = s;
@@ -782,12 +874,17 @@ private:
     const auto spin = [&](std::size_t k) -> Vec3 {
       return rot ? Vec3(p.angular_velocity[k] + tau * p.angular_acceleration[k]) : Vec3::Zero();
     };
-    const Vec3 xi = p.position[i] + tau * p.velocity[i];
+    Vec3 xi = p.position[i] + tau * p.velocity[i];
     const Vec3 vi = p.velocity[i] + tau * p.acceleration[i];
     const Vec3 wi = spin(i);
-    if (wall)
+    if (wall) {
+      // A moving wall moves on too: the centre is moved by its relative velocity, so that the
+      // extrapolation is the same in every frame (the wall's acceleration over tau is left out).
+      if (geometry_moves_) [[unlikely]]
+        xi -= tau * wall_body_velocity(jw, p.position[i]);
       return wall_geometry_at(p, i, jw, xi, vi, wi,
                               acting_overlap(wall_reach(jw, xi, p.radius[i])));
+    }
     ContactGeometry g;
     const std::size_t j = jw;
     Vec3 d = xi - (p.position[j] + tau * p.velocity[j]);
@@ -1089,9 +1186,8 @@ private:
     const ContactResult c = wall_result<kE>(p, i, w, delta, entry);
     if constexpr (kE) {
       tally->add(c);
-      if constexpr (kTangential)
-        if (moving_)
-          tally->boundary += boundary_power(p, i, w, delta, c);
+      if (moving_ && (kTangential || geometry_moves_))
+        tally->boundary += boundary_power(p, i, w, delta, c);
     }
     p.force[i] += c.force;
     if (rotating(p))
@@ -1319,11 +1415,20 @@ private:
 
   // Brings the pair list up to date; after a rebuild, the wall candidates and both histories.
   [[gnu::always_inline]] void refresh_lists(const Particles& p) {
+    if (geometry_moves_) [[unlikely]]
+      invalidate_if_walls_moved();
     if (!search_->update(p, threads_))
       return;
     after_rebuild(p);
   }
+  // A wall candidate is found within the skin: a particle moves up to half of it before the
+  // list is rebuilt, and a moving wall may take the other half.
+  void invalidate_if_walls_moved() {
+    if (wall_travel(built_time_, time_) > 0.5 * search_->skin())
+      search_->invalidate();
+  }
   void after_rebuild(const Particles& p) {
+    built_time_ = time_;
     rebuild_wall_candidates(p, search_->skin());
     if constexpr (Model::has_state) {
       const HalfList& list = search_->pairs();

@@ -205,8 +205,10 @@ struct EventRk4 {
   // translation; 3: with rotation), so each particle's pairs are handled in one loop.
   // H: the system carries the frozen contacts' tangential history, one more pair `hist` of
   // its own length (one entry per contact), advanced by the same stages.
+  // t: the substep's start, as an offset into the step; sys.at(offset), where the system has it,
+  // tells it the time of each stage's evaluation (moving walls).
   template <std::size_t N, bool H, class System>
-  void rk4(OdeState& ode, const OdePair& hist, double h, System& sys) {
+  void rk4(OdeState& ode, const OdePair& hist, double t, double h, System& sys) {
     const std::size_t n = ode[0].value->size();
     Buffers& hb = history_buf;
     // k1 from the rates already at the start state.
@@ -226,6 +228,7 @@ struct EventRk4 {
       if constexpr (H)
         for (std::size_t i = 0; i < hb.y0.size(); ++i)
           (*hist.value)[i] = hb.y0[i] + c[s] * hb.k[i];
+      at(sys, t + c[s]);
       sys();
       for (std::size_t i = 0; i < n; ++i)
         for (std::size_t b = 0; b < N; ++b) {
@@ -244,7 +247,12 @@ struct EventRk4 {
     if constexpr (H)
       for (std::size_t i = 0; i < hb.y0.size(); ++i)
         (*hist.value)[i] = hb.y0[i] + h / 6.0 * hb.sum[i];
+    at(sys, t + h);
     sys(); // rates at the end state (still frozen)
+  }
+  template <class System> static void at(System& sys, double offset) {
+    if constexpr (requires { sys.at(offset); })
+      sys.at(offset);
   }
 
   template <class System> void step(Particles& p, double dt, int /*threads*/, System&& sys) {
@@ -272,8 +280,11 @@ struct EventRk4 {
       sys.freeze();
       // On entry the rates are those of the touching set, which is the frozen one; after an
       // event they are the old set's and must be taken again.
-      if (!first)
+      const double start = dt - remaining; // the substep's offset into the step
+      if (!first) {
+        at(sys, start);
         sys();
+      }
       first = false;
       for (std::size_t b = 0; b < N; ++b) {
         buf[b].y0 = *ode[b].value;
@@ -297,7 +308,7 @@ struct EventRk4 {
           *hist.rate = history_buf.r0;
         }
       };
-      rk4<N, H>(ode, hist, remaining, sys);
+      rk4<N, H>(ode, hist, start, remaining, sys);
       if (!sys.changed()) {
         settled = true; // the frozen set is the touching set at the end: rates agree
         break;
@@ -306,11 +317,11 @@ struct EventRk4 {
       while (hi - lo > 1e-13 * dt) {
         const double mid = 0.5 * (lo + hi);
         restart();
-        rk4<N, H>(ode, hist, mid, sys);
+        rk4<N, H>(ode, hist, start, mid, sys);
         (sys.changed() ? hi : lo) = mid;
       }
       restart();
-      rk4<N, H>(ode, hist, hi, sys); // just past the event, the old set continued across it
+      rk4<N, H>(ode, hist, start, hi, sys); // just past the event, the old set continued across it
       // A set that changes again at once after every freeze (a contact whose mode flips
       // between sticking and sliding as soon as it is decided) would take ~1e13 substeps. After
       // kMaxStalledEvents such events in a row the rest of the step is taken with the set as
@@ -319,7 +330,7 @@ struct EventRk4 {
         if (++stalled >= kMaxStalledEvents) {
           ++unlocated_switches;
           restart();
-          rk4<N, H>(ode, hist, remaining, sys);
+          rk4<N, H>(ode, hist, start, remaining, sys);
           break;
         }
       } else {
@@ -330,8 +341,10 @@ struct EventRk4 {
         break;
     }
     sys.unfreeze();
-    if (!settled)
+    if (!settled) {
+      at(sys, dt);
       sys(); // rates of the touching set at the new state
+    }
   }
 };
 

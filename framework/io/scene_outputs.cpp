@@ -2,6 +2,7 @@
 
 #include "base/errors.hpp"
 #include "contact/contact_forces.hpp"
+#include "scene/properties.hpp"
 
 #include <fmt/format.h>
 
@@ -26,7 +27,8 @@ bool written_by_vtk_series(const fs::path& file, const fs::path& folder) {
   if (name == VtkSeriesWriter::kWallsFile)
     return true;
   for (const std::string base :
-       {VtkSeriesWriter::kDefaultBasename, VtkSeriesWriter::kContactsBasename})
+       {VtkSeriesWriter::kDefaultBasename, VtkSeriesWriter::kContactsBasename,
+        VtkSeriesWriter::kWallsBasename})
     if (name == base + ".pvd" || (name.starts_with(base + "_") && name.ends_with(".vtp")))
       return true;
   return false;
@@ -52,7 +54,7 @@ std::string discharge_path_of(const Scene& s, const std::optional<std::string>& 
 SceneOutputs::SceneOutputs(const Scene& scene, double dt,
                            const std::optional<std::string>& output_dir, const OutputsState* resume)
     : walls_(scene.walls), cylinders_(scene.cylinders), meshes_(scene.meshes),
-      walls_written_(resume != nullptr) {
+      walls_written_(resume != nullptr), walls_move_(scene_has_moving_walls(scene)) {
   const auto& v = scene.outputs.vtk;
   const auto& c = scene.outputs.trajectory_csv;
   const std::string vtk_folder = vtk_folder_of(scene, output_dir);
@@ -67,6 +69,9 @@ SceneOutputs::SceneOutputs(const Scene& scene, double dt,
   }
   if (v) {
     vtk_ = std::make_unique<VtkSeriesWriter>(vtk_folder, v->encoding);
+    if (walls_move_)
+      moving_walls_ = std::make_unique<VtkSeriesWriter>(vtk_folder, v->encoding,
+                                                        VtkSeriesWriter::kWallsBasename);
     if (v->contacts)
       contacts_ = std::make_unique<VtkSeriesWriter>(vtk_folder, v->encoding,
                                                     VtkSeriesWriter::kContactsBasename);
@@ -75,6 +80,8 @@ SceneOutputs::SceneOutputs(const Scene& scene, double dt,
       vtk_->resume(resume->vtk_frame_times);
       if (contacts_) // the same frames (a checkpoint of a run without them lists missing files)
         contacts_->resume(resume->vtk_frame_times);
+      if (moving_walls_)
+        moving_walls_->resume(resume->vtk_frame_times);
       vtk_schedule_->set_next_time(resume->vtk_next_time);
     }
   }
@@ -124,11 +131,29 @@ void SceneOutputs::write_vtk(double time, const Particles& p, const ForceField* 
   vtk_->write_frame(time, p);
   if (contacts_)
     contacts_->write_contacts(time, p, network_);
+  if (moving_walls_)
+    write_moving_walls(time, p);
+}
+
+// Each wall where its motion has taken it at `time` (walls/motion.hpp), as the walls' frame.
+void SceneOutputs::write_moving_walls(double time, const Particles& p) {
+  std::vector<PlaneWall> walls = walls_;
+  for (PlaneWall& w : walls)
+    w.point = w.motion.apply(w.point, time);
+  std::vector<CylinderWall> cylinders = cylinders_;
+  for (CylinderWall& c : cylinders)
+    c.point = c.motion.apply(c.point, time);
+  std::vector<TriangleMesh> meshes = meshes_;
+  for (TriangleMesh& m : meshes)
+    if (m.motion.moves())
+      for (Vec3& v : m.vertices)
+        v = m.motion.apply(v, time);
+  moving_walls_->write_walls(walls, p, cylinders, meshes, time);
 }
 
 void SceneOutputs::observe(long step, double time, const Particles& p, const ForceField* forces) {
   if (vtk_) {
-    if (!walls_written_) {
+    if (!walls_written_ && !walls_move_) {
       vtk_->write_walls(walls_, p, cylinders_, meshes_);
       walls_written_ = true;
     }
@@ -193,8 +218,9 @@ void SceneOutputs::finish() {
 std::string SceneOutputs::describe() const {
   std::string s;
   if (vtk_)
-    s += fmt::format("VTK series: {} (walls: {}/walls.vtp)\n", vtk_->collection_path(),
-                     vtk_->folder());
+    s += fmt::format("VTK series: {} (walls: {})\n", vtk_->collection_path(),
+                     moving_walls_ ? moving_walls_->collection_path()
+                                   : vtk_->folder() + "/" + VtkSeriesWriter::kWallsFile);
   if (contacts_)
     s += fmt::format("contact network: {}\n", contacts_->collection_path());
   if (csv_)

@@ -102,6 +102,7 @@ public:
 
 private:
   void write_vtk(double time, const Particles& p, const ForceField* forces);
+  void write_moving_walls(double time, const Particles& p);
 
   std::unique_ptr<VtkSeriesWriter> vtk_;
   std::unique_ptr<VtkSeriesWriter> contacts_; // outputs.vtk.contacts: the same frames' network
@@ -117,7 +118,9 @@ private:
   std::vector<CylinderWall> cylinders_;
   std::vector<TriangleMesh> meshes_;
   bool walls_written_ = false;
-  long vtk_step_ = -1, csv_step_ = -1; // the step each last wrote
+  bool walls_move_ = false;                       // some wall has a motion: the walls a series
+  std::unique_ptr<VtkSeriesWriter> moving_walls_; // its frames, at the particles' frames' times
+  long vtk_step_ = -1, csv_step_ = -1;            // the step each last wrote
 };
 
 } // namespace vdem

@@ -365,10 +365,46 @@ Vec3 direction(const YamlReader& r, const YAML::Node& parent, const std::string&
   return v.stableNormalized();
 }
 
-// cylinder: {point, axis, radius, side: inside | outside, name, angular_velocity}
+// motion: {velocity: [vx, vy, vz], amplitude: [ax, ay, az], frequency, angular_velocity: [wx,
+// wy, wz], center: [cx, cy, cz]}: a wall's prescribed rigid motion (walls/motion.hpp), from its
+// pose as written at t = 0. rotates: whether the wall may rotate (a mesh; a plane or a cylinder
+// only translates).
+WallMotion read_motion(const YamlReader& r, const YAML::Node& n, const std::string& key,
+                       bool rotates, const char* what) {
+  if (!n.IsMap())
+    r.fail(key,
+           "must be a map of velocity, amplitude and frequency (a vibration), angular_velocity "
+           "and center",
+           n);
+  r.allow_keys(n, key, {"velocity", "amplitude", "frequency", "angular_velocity", "center"});
+  WallMotion m;
+  if (n["velocity"])
+    m.velocity = r.vector3(n["velocity"], key + ".velocity");
+  if (n["amplitude"] || n["frequency"]) {
+    if (!n["amplitude"] || !n["frequency"])
+      r.fail(key, "a vibration takes both amplitude (m) and frequency (Hz)", n);
+    m.amplitude = r.vector3(n["amplitude"], key + ".amplitude");
+    m.frequency = positive(r, n["frequency"], key + ".frequency");
+  }
+  if (n["angular_velocity"] || n["center"]) {
+    if (!rotates)
+      r.fail(key,
+             fmt::format("a {} translates only (velocity, amplitude, frequency): write a wall "
+                         "that turns as a mesh",
+                         what),
+             n);
+    if (!n["angular_velocity"] || !n["center"])
+      r.fail(key, "a rotation takes both angular_velocity (rad/s) and center (m)", n);
+    m.angular_velocity = r.vector3(n["angular_velocity"], key + ".angular_velocity");
+    m.center = r.vector3(n["center"], key + ".center");
+  }
+  return m;
+}
+
+// cylinder: {point, axis, radius, side: inside | outside, name, angular_velocity, motion}
 CylinderWall read_cylinder(const YamlReader& r, const YAML::Node& c, const std::string& key,
                            const std::string& default_name) {
-  r.allow_keys(c, key, {"point", "axis", "radius", "side", "name", "angular_velocity"});
+  r.allow_keys(c, key, {"point", "axis", "radius", "side", "name", "angular_velocity", "motion"});
   CylinderWall w;
   w.point = r.vector3(r.child(c, key, "point"), key + ".point");
   w.axis = direction(r, c, key, "axis");
@@ -387,6 +423,8 @@ CylinderWall read_cylinder(const YamlReader& r, const YAML::Node& c, const std::
     if (!std::isfinite(w.angular_velocity))
       r.fail(key + ".angular_velocity", "must be finite", v);
   }
+  if (const YAML::Node mo = c["motion"])
+    w.motion = read_motion(r, mo, key + ".motion", false, "cylinder");
   return w;
 }
 
@@ -400,7 +438,8 @@ constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t{1} << 30;
 // corners that are not in a line.
 TriangleMesh read_mesh(const YamlReader& r, const YAML::Node& m, const std::string& key,
                        const std::string& default_name) {
-  r.allow_keys(m, key, {"file", "scale", "translate", "vertices", "faces", "name", "flat_angle"});
+  r.allow_keys(m, key,
+               {"file", "scale", "translate", "vertices", "faces", "name", "flat_angle", "motion"});
   TriangleMesh mesh;
   if (m["file"]) {
     if (m["vertices"] || m["faces"])
@@ -495,7 +534,29 @@ TriangleMesh read_mesh(const YamlReader& r, const YAML::Node& m, const std::stri
                          mesh.flat_angle),
              fa);
   }
+  if (const YAML::Node mo = m["motion"])
+    mesh.motion = read_motion(r, mo, key + ".motion", true, "mesh");
   return mesh;
+}
+
+// A wall's vibration needs steps short beside its period: at fewer than 20 steps a period the
+// wall jumps between evaluations (and aliases at fewer than 2). Named by the wall's key.
+void check_vibrations_resolved(const YamlReader& r, const Scene& s, double dt) {
+  const auto check = [&](const WallMotion& m, const std::string& name) {
+    // A wall's name is its key (walls[i]) unless the scene named it.
+    const std::string key = name.starts_with("walls[") ? name : fmt::format("walls ('{}')", name);
+    if (m.frequency > 0.0 && m.frequency * dt > 0.05)
+      r.fail(key + ".motion.frequency",
+             fmt::format("a vibration at {} Hz takes {:.3g} steps of {:.6g} s a period: at least "
+                         "20 are needed (a step of at most {:.6g} s)",
+                         m.frequency, 1.0 / (m.frequency * dt), dt, 0.05 / m.frequency));
+  };
+  for (std::size_t k = 0; k < s.walls.size(); ++k)
+    check(s.walls[k].motion, s.walls[k].name);
+  for (std::size_t k = 0; k < s.cylinders.size(); ++k)
+    check(s.cylinders[k].motion, s.cylinders[k].name);
+  for (std::size_t k = 0; k < s.meshes.size(); ++k)
+    check(s.meshes[k].motion, s.meshes[k].name);
 }
 
 void read_walls(const YamlReader& r, const YAML::Node& n, Scene& s) {
@@ -522,7 +583,7 @@ void read_walls(const YamlReader& r, const YAML::Node& n, Scene& s) {
     } else {
       const YAML::Node p = n[i]["plane"];
       const std::string pk = key + ".plane";
-      r.allow_keys(p, pk, {"point", "normal", "name", "surface_velocity", "opening"});
+      r.allow_keys(p, pk, {"point", "normal", "name", "surface_velocity", "opening", "motion"});
       PlaneWall w;
       w.point = r.vector3(r.child(p, pk, "point"), pk + ".point");
       w.normal = direction(r, p, pk, "normal");
@@ -535,7 +596,8 @@ void read_walls(const YamlReader& r, const YAML::Node& n, Scene& s) {
         if (!(std::abs(u.dot(w.normal)) <= 1e-9 * u.cwiseAbs().maxCoeff())) // no overflow
           r.fail(pk + ".surface_velocity",
                  fmt::format("must lie in the plane (its component along the normal is {:.6g} "
-                             "m/s): the surface of a plane wall moves, the plane does not",
+                             "m/s): the surface of a plane wall moves, the plane does not (a "
+                             "piston: motion.velocity)",
                              u.dot(w.normal)),
                  v);
         w.surface_velocity = u - u.dot(w.normal) * w.normal;
@@ -545,6 +607,8 @@ void read_walls(const YamlReader& r, const YAML::Node& n, Scene& s) {
         if (!std::isfinite(w.opening))
           r.fail(pk + ".opening", "must be finite", o);
       }
+      if (const YAML::Node mo = p["motion"])
+        w.motion = read_motion(r, mo, pk + ".motion", false, "plane");
       s.walls.push_back(w);
     }
   }
@@ -1402,6 +1466,7 @@ void validate_scene(const Scene& s) {
                    "fraction of: give time_step.value");
   }
   check_run_length(s, resolve_time_step(s));
+  check_vibrations_resolved(r, s, resolve_time_step(s));
   if (resolve_time_step(s) >= s.end_time)
     r.fail("time_step", fmt::format("the step {} s is not shorter than end_time {} s",
                                     resolve_time_step(s), s.end_time));

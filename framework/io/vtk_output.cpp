@@ -309,7 +309,9 @@ std::vector<Vec3> clip_plane_to_box(const PlaneWall& wall, const Vec3& lo, const
 
 void VtkSeriesWriter::write_walls(const std::vector<PlaneWall>& walls, const Particles& p,
                                   const std::vector<CylinderWall>& cylinders,
-                                  const std::vector<TriangleMesh>& meshes) {
+                                  const std::vector<TriangleMesh>& meshes,
+                                  std::optional<double> frame_time) {
+  const double t = frame_time.value_or(0.0); // the walls' velocities at it
   // The box to draw in: the particles with a margin of a few radii, reaching every wall; along
   // an axis-aligned wall's normal it stops at that wall, so the faces of a box are drawn exactly.
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max()), hi = -lo;
@@ -370,7 +372,7 @@ void VtkSeriesWriter::write_walls(const std::vector<PlaneWall>& walls, const Par
     const std::vector<Vec3> poly = clip_plane_to_box(walls[k], lo, hi);
     if (poly.empty())
       continue;
-    const Vec3& u = walls[k].surface_velocity;
+    const Vec3 u = walls[k].surface_velocity + walls[k].motion.translational_velocity(t);
     if (!(walls[k].opening > 0.0)) {
       add_cell(poly, static_cast<int>(k), u);
       continue;
@@ -432,7 +434,8 @@ void VtkSeriesWriter::write_walls(const std::vector<PlaneWall>& walls, const Par
       for (const Vec3& x : q)
         polys->InsertCellPoint(points->InsertNextPoint(x.x(), x.y(), x.z()));
       index->InsertNextValue(static_cast<int>(walls.size() + k));
-      const Vec3 w = c.surface_velocity(0.25 * (q[0] + q[1] + q[2] + q[3]));
+      const Vec3 w = c.surface_velocity(0.25 * (q[0] + q[1] + q[2] + q[3])) +
+                     c.motion.translational_velocity(t);
       surface->InsertNextTuple3(w.x(), w.y(), w.z());
     }
   }
@@ -446,7 +449,11 @@ void VtkSeriesWriter::write_walls(const std::vector<PlaneWall>& walls, const Par
       const vtkIdType ids[3] = {first + f[0], first + f[1], first + f[2]};
       polys->InsertNextCell(3, ids);
       index->InsertNextValue(next++);
-      surface->InsertNextTuple3(0.0, 0.0, 0.0);
+      const Vec3 u = m.motion.moves()
+                         ? m.motion.velocity_at(
+                               (m.vertices[f[0]] + m.vertices[f[1]] + m.vertices[f[2]]) / 3.0, t)
+                         : Vec3::Zero();
+      surface->InsertNextTuple3(u.x(), u.y(), u.z());
     }
   }
   vtkNew<vtkPolyData> data;
@@ -454,7 +461,10 @@ void VtkSeriesWriter::write_walls(const std::vector<PlaneWall>& walls, const Par
   data->SetPolys(polys);
   data->GetCellData()->AddArray(index);
   data->GetCellData()->AddArray(surface);
-  write_polydata(data, fs::path(folder_) / kWallsFile, encoding_);
+  if (frame_time)
+    write_next_frame(*frame_time, data);
+  else
+    write_polydata(data, fs::path(folder_) / kWallsFile, encoding_);
 }
 
 } // namespace vdem

@@ -10,6 +10,7 @@
 #include "walls/cylinder.hpp"
 #include "walls/plane.hpp"
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -40,11 +41,16 @@ public:
   // cylinder a band of kCylinderSides quads as long as the particles reach along its axis (with a
   // margin); each mesh its triangles. Cell data: wall_index (planes, then cylinders, then each
   // mesh triangle, as in the contact network) and surface_velocity (a belt's, a turning
-  // cylinder's at the quad's centre), m/s.
+  // cylinder's at the quad's centre, plus a moving wall's velocity there), m/s.
+  // frame_time: walls that move (walls/motion.hpp), given where they stand at that time, as the
+  // series' next frame (its basename kWallsBasename: walls_000000.vtp, ..., walls.pvd); without
+  // it, walls that stand still, once, in kWallsFile.
   static constexpr int kCylinderSides = 64;
+  static constexpr const char* kWallsBasename = "walls";
   void write_walls(const std::vector<PlaneWall>& walls, const Particles& p,
                    const std::vector<CylinderWall>& cylinders = {},
-                   const std::vector<TriangleMesh>& meshes = {});
+                   const std::vector<TriangleMesh>& meshes = {},
+                   std::optional<double> frame_time = std::nullopt);
 
   const std::string& folder() const { return folder_; }
   std::string collection_path() const;

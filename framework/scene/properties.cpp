@@ -43,12 +43,22 @@ bool scene_has_contacts(const Scene& scene) {
          scene_has_pair_contacts(scene);
 }
 
+bool scene_has_moving_walls(const Scene& scene) {
+  return std::any_of(scene.walls.begin(), scene.walls.end(),
+                     [](const PlaneWall& w) { return w.motion.moves(); }) ||
+         std::any_of(scene.cylinders.begin(), scene.cylinders.end(),
+                     [](const CylinderWall& c) { return c.motion.moves(); }) ||
+         std::any_of(scene.meshes.begin(), scene.meshes.end(),
+                     [](const TriangleMesh& m) { return m.motion.moves(); });
+}
+
 bool scene_has_moving_surfaces(const Scene& scene) {
-  return scene.contact.tangential.law != TangentialLaw::None &&
-         (std::any_of(scene.walls.begin(), scene.walls.end(),
-                      [](const PlaneWall& w) { return w.surface_velocity != Vec3::Zero(); }) ||
-          std::any_of(scene.cylinders.begin(), scene.cylinders.end(),
-                      [](const CylinderWall& c) { return c.angular_velocity != 0.0; }));
+  return scene_has_moving_walls(scene) ||
+         (scene.contact.tangential.law != TangentialLaw::None &&
+          (std::any_of(scene.walls.begin(), scene.walls.end(),
+                       [](const PlaneWall& w) { return w.surface_velocity != Vec3::Zero(); }) ||
+           std::any_of(scene.cylinders.begin(), scene.cylinders.end(),
+                       [](const CylinderWall& c) { return c.angular_velocity != 0.0; })));
 }
 
 NeighborMethod resolve_neighbor_method(const Scene& scene) {
@@ -103,7 +113,15 @@ FallBound::FallBound(const Scene& scene) {
   // A plate (a plane with an opening) counts as its plane: what hits its face has fallen at most
   // that far. What falls through its opening falls further: the kinetic-energy bound, which
   // would need that drop, is off in a scene with a plate (kinetic_energy_bound).
-  const std::vector<PlaneWall>& w = scene.walls;
+  // A moving wall (a motion) bounds the fall as it stands at t = 0 less the farthest its
+  // vibration takes it out of the domain, unless its steady velocity takes it away (a plane
+  // receding along its normal): a plane moving in its own plane, or into the domain, still does.
+  std::vector<PlaneWall> w;
+  for (PlaneWall p : scene.walls)
+    if (!(p.motion.velocity.dot(p.normal) < 0.0)) {
+      p.point -= p.motion.amplitude.norm() * p.normal;
+      w.push_back(p);
+    }
   const std::size_t nw = w.size();
   const auto consider = [&](std::initializer_list<std::size_t> set) {
     Eigen::Matrix3Xd n(3, static_cast<Eigen::Index>(set.size()));
@@ -132,11 +150,18 @@ FallBound::FallBound(const Scene& scene) {
   // A drum or pipe across gravity bounds the fall by itself: down . x <= down . c + R - r. (Any
   // bound is an upper bound on the drop; the least of them is taken.)
   for (const CylinderWall& c : scene.cylinders)
-    if (c.inside && std::abs(c.axis.dot(down_)) < 1e-12)
-      bases_.push_back({down_.dot(c.point) + c.radius, -1.0});
-  for (const TriangleMesh& m : scene.meshes)
+    if (c.inside && std::abs(c.axis.dot(down_)) < 1e-12 && !(c.motion.velocity.dot(down_) > 0.0))
+      bases_.push_back({down_.dot(c.point) + c.radius + c.motion.amplitude.norm(), -1.0});
+  for (const TriangleMesh& m : scene.meshes) {
+    if (m.motion.velocity.dot(down_) > 0.0) // sinking: no bound
+      continue;
+    const double shake = m.motion.amplitude.norm();
     for (const Vec3& v : m.vertices)
-      mesh_lowest_ = std::max(mesh_lowest_, down_.dot(v));
+      mesh_lowest_ =
+          std::max(mesh_lowest_, m.motion.rotates() ? down_.dot(m.motion.center) +
+                                                          (v - m.motion.center).norm() + shake
+                                                    : down_.dot(v) + shake);
+  }
 }
 
 double FallBound::contact_drop(const Vec3& x0, double r) const {
@@ -189,10 +214,27 @@ double belt_speed(const Scene& scene) {
     u = std::max(u, std::abs(c.angular_velocity) * c.radius);
   return u;
 }
+// The fastest point of a moving wall (a motion), m/s: a wall that hits a particle sends it off
+// at up to twice its speed, and meets it at up to its speed on top of the particle's.
+double wall_speed(const Scene& scene) {
+  double u = 0.0;
+  for (const PlaneWall& w : scene.walls)
+    u = std::max(u, w.motion.max_speed(0.0));
+  for (const CylinderWall& c : scene.cylinders)
+    u = std::max(u, c.motion.max_speed(0.0));
+  for (const TriangleMesh& m : scene.meshes) {
+    double reach = 0.0;
+    for (const Vec3& v : m.vertices)
+      reach = std::max(reach, (v - m.motion.center).norm());
+    u = std::max(u, m.motion.max_speed(m.motion.rotates() ? reach : 0.0));
+  }
+  return u;
+}
 } // namespace
 
 double reachable_speed(const Scene& scene, const FallBound& fall, const ParticleSpec& ps) {
-  const double falling = falling_speed(scene, fall, ps) + belt_speed(scene);
+  const double falling =
+      falling_speed(scene, fall, ps) + belt_speed(scene) + 3.0 * wall_speed(scene);
   if (!scene.gas)
     return falling;
   return std::max(falling, scene.gas->velocity.norm() + free_slip_speed(scene, ps));

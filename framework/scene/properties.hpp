@@ -16,8 +16,11 @@ Particles make_particles(const Scene& scene);
 bool scene_has_pair_contacts(const Scene& scene);
 // Whether any contact at all is possible: walls, or pairs.
 bool scene_has_contacts(const Scene& scene);
-// Whether a wall's surface moves (a conveyor belt) where friction lets it drive particles: a
-// source of energy, like a gas (frictionless, a surface moving in its plane does nothing).
+// Whether some wall moves as a whole (a motion: a piston, a vibrated floor, a turning mesh).
+bool scene_has_moving_walls(const Scene& scene);
+// Whether a wall moves, or a wall's surface does (a conveyor belt) where friction lets it drive
+// particles: a source of energy, like a gas (frictionless, a surface moving in its plane does
+// nothing).
 bool scene_has_moving_surfaces(const Scene& scene);
 // The search a scene gets: None for a single particle, otherwise what it asks for (event_rk4
 // needs a list with a skin).

@@ -107,6 +107,7 @@ public:
     wrap_after_step_ = periodic_ && (!forces_->search() || !Integrator::staged);
     if (periodic_) // every particle starts inside the box, its image counts kept from there
       forces_->periodic().wrap_all(p_);
+    stage_time_ = t0_;
     evaluate();
     if (forces_->energy_accounting())
       start_energy_accounting();
@@ -182,6 +183,9 @@ public:
       throw std::invalid_argument(fmt::format("the state's list was built at {} positions, the "
                                               "run has {} particles",
                                               s.list_built_at.size(), p_.size()));
+    // Moving walls stand where they stood at the state's time, before its lists are rebuilt.
+    stage_time_ = t0_ + static_cast<double>(s.steps) * dt_;
+    forces_->set_time(stage_time_);
     forces_->restore_history(s.contact_history, p_, s.list_built_at);
     steps_ = s.steps;
     evaluations_ = s.evaluations;
@@ -231,12 +235,15 @@ public:
 private:
   // What an integrator sees of the engine: called, it re-evaluates accelerations at the current
   // state; freeze / unfreeze / changed serve integrators that locate contact events.
+  // at(offset): the time of the next evaluations, offset into the step (a staged scheme's one
+  // evaluation is at the step's end, where advance() sets it).
   struct System {
     Engine* e;
     void operator()() const {
       e->evaluate();
       ++e->evaluations_;
     }
+    void at(double offset) const { e->stage_time_ = e->time() + offset; }
     void freeze() const { e->forces_->freeze(e->p_); }
     void unfreeze() const { e->forces_->unfreeze(e->p_); }
     bool changed() const { return e->forces_->changed(e->p_); }
@@ -260,6 +267,7 @@ private:
   // The rates at the current state: contacts and gravity, then the gas's forces, if any (one
   // branch per evaluation, none per particle or contact).
   void evaluate() {
+    forces_->set_time(stage_time_);
     forces_->evaluate(p_);
     if (gas_)
       gas_->add_to(p_, threads_);
@@ -392,6 +400,7 @@ private:
         return;
       }
     }
+    stage_time_ = time() + dt_;
     integrator_.step(p_, dt_, threads_, System{this});
     ++steps_;
     if (wrap_after_step_) [[unlikely]]
@@ -410,6 +419,8 @@ private:
   template <bool Gas> [[gnu::always_inline]] Health fused_step() requires Integrator::staged {
     integrator_.prepare(p_);
     ForceField& forces = *forces_;
+    stage_time_ = time() + dt_;
+    forces.set_time(stage_time_);
     forces.begin_particle_pass(p_);
     const std::size_t n = p_.size();
     Vec3* const x = p_.position.data();
@@ -530,6 +541,7 @@ private:
   Integrator integrator_;
   double dt_;
   double t0_ = 0.0;
+  double stage_time_ = 0.0; // the time of the next evaluation (moving walls stand there)
   long steps_ = 0;
   long evaluations_ = 0;
   EngineLimits limits_;

@@ -10,6 +10,7 @@
 // particle's radius as the effective radius, as on a plane): its curvature enters the geometry
 // (distance and normal), not the law.
 #include "base/particles.hpp"
+#include "walls/motion.hpp"
 
 #include <cmath>
 #include <string>
@@ -23,6 +24,9 @@ struct CylinderWall {
   bool inside = true;        // the particles are inside (a drum, a pipe); false: outside (a post)
   std::string name;
   double angular_velocity = 0.0; // rad/s about axis (right-handed); zero: at rest
+  // A prescribed translation of the whole cylinder (walls/motion.hpp): the fields above are its
+  // pose at t = 0. Its own turning is angular_velocity's; its axis does not tilt.
+  WallMotion motion = {};
 
   // The centre's offset from the axis, perpendicular to it.
   Vec3 radial(const Vec3& x) const {

@@ -2,6 +2,7 @@
 // Infinite plane walls. The normal points into the domain, so a particle centre inside the domain
 // has a positive signed distance and the wall overlap is radius - distance.
 #include "base/particles.hpp"
+#include "walls/motion.hpp"
 
 #include <array>
 #include <cmath>
@@ -20,6 +21,9 @@ struct PlaneWall {
   // plane with an opening is a plate: two-sided (what falls through the opening is below it),
   // and its opening's rim is an edge a sphere can rest on.
   double opening = 0.0;
+  // A prescribed translation of the whole plane (a piston, a vibrated floor): walls/motion.hpp.
+  // The fields above are its pose at t = 0; a plane does not rotate (a tilting flap is a mesh).
+  WallMotion motion = {};
 
   double signed_distance(const Vec3& x) const { return normal.dot(x - point); }
   double overlap(const Vec3& x, double radius) const { return radius - distance(x); }
@@ -50,12 +54,16 @@ struct PlaneWall {
 
 // The six inward-facing planes of an axis-aligned box [lo, hi].
 inline std::array<PlaneWall, 6> make_box(const Vec3& lo, const Vec3& hi) {
-  return {{{lo, Vec3::UnitX(), "x_min"},
-           {hi, -Vec3::UnitX(), "x_max"},
-           {lo, Vec3::UnitY(), "y_min"},
-           {hi, -Vec3::UnitY(), "y_max"},
-           {lo, Vec3::UnitZ(), "z_min"},
-           {hi, -Vec3::UnitZ(), "z_max"}}};
+  const auto wall = [](const Vec3& point, const Vec3& normal, const char* name) {
+    PlaneWall w;
+    w.point = point;
+    w.normal = normal;
+    w.name = name;
+    return w;
+  };
+  return {wall(lo, Vec3::UnitX(), "x_min"), wall(hi, -Vec3::UnitX(), "x_max"),
+          wall(lo, Vec3::UnitY(), "y_min"), wall(hi, -Vec3::UnitY(), "y_max"),
+          wall(lo, Vec3::UnitZ(), "z_min"), wall(hi, -Vec3::UnitZ(), "z_max")};
 }
 
 } // namespace vdem

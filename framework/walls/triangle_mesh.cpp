@@ -32,6 +32,10 @@ TriangleWalls::TriangleWalls(const std::vector<TriangleMesh>& meshes) {
     const TriangleMesh& mesh = meshes[m];
     const auto first = static_cast<std::uint32_t>(tris_.size());
     mesh_first_.push_back(first);
+    double radius = 0.0;
+    for (const Vec3& v : mesh.vertices)
+      radius = std::max(radius, (v - mesh.motion.center).norm());
+    mesh_radius_.push_back(radius);
     // The faces around each vertex, then each face's ring: the faces around its corners.
     std::vector<std::vector<std::uint32_t>> around(mesh.vertices.size());
     for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
@@ -71,7 +75,47 @@ TriangleWalls::TriangleWalls(const std::vector<TriangleMesh>& meshes) {
     }
   }
   ring_offset_.push_back(static_cast<std::uint32_t>(ring_.size()));
-  snap_ = kSnap * std::max(max_abs_, std::sqrt(longest));
+  longest_edge_ = std::sqrt(longest);
+  snap_ = kSnap * std::max(max_abs_, longest_edge_);
+}
+
+void TriangleWalls::move_to(const std::vector<WallMotion>& motions, double t) {
+  if (start_.empty())
+    start_ = tris_;
+  for (std::size_t m = 0; m < motions.size(); ++m) {
+    const WallMotion& w = motions[m];
+    if (!w.moves())
+      continue;
+    const std::size_t end = m + 1 < mesh_first_.size() ? mesh_first_[m + 1] : tris_.size();
+    const Vec3 d = w.displacement(t);
+    if (!w.rotates()) {
+      for (std::size_t k = mesh_first_[m]; k < end; ++k) {
+        Tri& tr = tris_[k];
+        tr.a = start_[k].a + d;
+        tr.b = start_[k].b + d;
+        tr.c = start_[k].c + d;
+        tr.offset = tr.n.dot(tr.a);
+      }
+      continue;
+    }
+    const Eigen::Matrix3d rot = w.rotation(t);
+    const Vec3 shift = w.center + d;
+    for (std::size_t k = mesh_first_[m]; k < end; ++k) {
+      const Tri& s0 = start_[k];
+      Tri& tr = tris_[k];
+      tr.a = shift + rot * (s0.a - w.center);
+      tr.b = shift + rot * (s0.b - w.center);
+      tr.c = shift + rot * (s0.c - w.center);
+      tr.n = rot * s0.n;
+      tr.offset = tr.n.dot(tr.a);
+    }
+  }
+  // The rounding margins follow the corners where they now stand.
+  max_abs_ = 0.0;
+  for (const Tri& tr : tris_)
+    max_abs_ = std::max({max_abs_, tr.a.cwiseAbs().maxCoeff(), tr.b.cwiseAbs().maxCoeff(),
+                         tr.c.cwiseAbs().maxCoeff()});
+  snap_ = kSnap * std::max(max_abs_, longest_edge_);
 }
 
 std::pair<double, std::size_t> TriangleWalls::nearest(const Vec3& x) const {

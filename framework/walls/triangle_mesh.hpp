@@ -23,6 +23,7 @@
 // single precision (binary STL) has kinks of about 1e-7 / edge length from rounding alone, and
 // two contacts there would each carry almost the whole overlap.
 #include "base/particles.hpp"
+#include "walls/motion.hpp"
 
 #include <algorithm>
 #include <array>
@@ -41,6 +42,9 @@ struct TriangleMesh {
   std::vector<Vec3> vertices;                      // m, shared between faces
   std::vector<std::array<std::uint32_t, 3>> faces; // vertex indices
   double flat_angle = 1.0e-4;                      // rad: kinks below it count as flat
+  // A prescribed rigid motion, translation and rotation (walls/motion.hpp): the vertices are
+  // its pose at t = 0.
+  WallMotion motion = {};
 };
 
 // Corners in facet order, three a facet, into mesh's vertices and faces: corners with equal
@@ -203,6 +207,13 @@ public:
   // Whether t's contact c with a sphere (x, r) that overlaps it is shadowed by a neighbour.
   bool shadowed(std::size_t t, const Vec3& x, double r, const Contact& c) const;
 
+  // The meshes that move (TriangleMesh::motion) to their pose at time t, from their pose at
+  // t = 0: each corner moved from its first position, so the corners triangles share stay
+  // equal to the bit. motions: of the meshes this was built from, in their order.
+  void move_to(const std::vector<WallMotion>& motions, double t);
+  // The largest distance of mesh m's corners from its centre of rotation at t = 0, m.
+  double radius_about_center(std::size_t m) const { return mesh_radius_[m]; }
+
 private:
   struct Tri {
     Vec3 a, b, c, n; // corners, unit face normal
@@ -222,7 +233,10 @@ private:
   std::vector<Tri> tris_;
   std::vector<std::uint32_t> ring_offset_, ring_;
   std::vector<std::size_t> mesh_first_;
+  std::vector<double> mesh_radius_; // radius_about_center
+  std::vector<Tri> start_;          // the triangles at t = 0, once a mesh has moved
   double max_abs_ = 0.0;
+  double longest_edge_ = 0.0; // m, for snap_
 };
 
 } // namespace vdem

@@ -289,6 +289,14 @@ add_test(NAME paraview.contact_network
 set_tests_properties(paraview.contact_network PROPERTIES LABELS paraview SKIP_RETURN_CODE 77
                      TIMEOUT 300)
 
+# Moving walls opened in ParaView (label paraview): walls.pvd's frames hold the walls where their
+# motion has taken them (doc/physics.md section 23).
+add_test(NAME paraview.moving_walls
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paraview/moving_walls_round_trip.sh $<TARGET_FILE:vdem>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/paraview_moving_walls)
+set_tests_properties(paraview.moving_walls PROPERTIES LABELS paraview SKIP_RETURN_CODE 77
+                     TIMEOUT 300)
+
 # The stability map: every integrator's runs over (omega0 dt, e_n) against its limit curve
 # (doc/stability.md); vdem exits non-zero when a run disagrees away from the curve.
 add_test(NAME stability.map_matches_limit_curve

@@ -7,7 +7,10 @@
 # The scene file format with moving walls, by example: open out/vibrated_bed/particles.pvd and
 # walls.pvd in ParaView (the walls are a series of their own, one frame per particle frame,
 # with each wall's velocity as surface_velocity); `vdem run` prints the energy balance with the
-# walls' work as energy fed in.
+# walls' work as energy fed in. Its error, some 3 % of the initial energy at this step, is
+# velocity Verlet's at impacts (its dashpot sees the half-step velocity): it halves with the
+# step (0.033, 0.016 and 0.0082 of it at 0.02, 0.01 and 0.005 of the collision time;
+# doc/physics.md section 15).
 gravity: [0.0, 0.0, -9.81]
 materials:
   - {name: glass, density: 2500.0}

@@ -243,7 +243,10 @@ private:
       e->evaluate();
       ++e->evaluations_;
     }
-    void at(double offset) const { e->stage_time_ = e->time() + offset; }
+    void at(double offset) const {
+      if (e->forces_->walls_move()) [[unlikely]]
+        e->stage_time_ = e->time() + offset;
+    }
     void freeze() const { e->forces_->freeze(e->p_); }
     void unfreeze() const { e->forces_->unfreeze(e->p_); }
     bool changed() const { return e->forces_->changed(e->p_); }
@@ -400,7 +403,10 @@ private:
         return;
       }
     }
-    stage_time_ = time() + dt_;
+    // Only walls that move need the time: DEM02's step spent 1.02 times the instructions
+    // computing it for nothing.
+    if (forces_->walls_move()) [[unlikely]]
+      stage_time_ = time() + dt_;
     integrator_.step(p_, dt_, threads_, System{this});
     ++steps_;
     if (wrap_after_step_) [[unlikely]]
@@ -419,8 +425,10 @@ private:
   template <bool Gas> [[gnu::always_inline]] Health fused_step() requires Integrator::staged {
     integrator_.prepare(p_);
     ForceField& forces = *forces_;
-    stage_time_ = time() + dt_;
-    forces.set_time(stage_time_);
+    if (forces.walls_move()) [[unlikely]] {
+      stage_time_ = time() + dt_;
+      forces.set_time(stage_time_);
+    }
     forces.begin_particle_pass(p_);
     const std::size_t n = p_.size();
     Vec3* const x = p_.position.data();

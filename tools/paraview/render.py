@@ -19,7 +19,7 @@ from paraview import simple as pv
 
 def parse_args(argv):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("folder", help="a vdem VTK output folder (holds particles.pvd, walls.vtp)")
+    p.add_argument("folder", help="a vdem VTK output folder (holds particles.pvd, walls.vtp or walls.pvd)")
     which = p.add_mutually_exclusive_group()
     which.add_argument("--time", type=float, help="simulated time, s (the nearest frame)")
     which.add_argument("--frame", type=int, help="frame index (0 = first)")
@@ -104,8 +104,11 @@ def main(argv):
     ldisplay.WindowLocation = "Upper Left Corner"
     ldisplay.FontSize = 14
 
-    if os.path.isfile(walls_file):
-        walls = pv.XMLPolyDataReader(FileName=[walls_file])
+    # Walls that move are a series of their own (walls.pvd), which follows the view's time.
+    moving_walls = os.path.join(args.folder, "walls.pvd")
+    if os.path.isfile(walls_file) or os.path.isfile(moving_walls):
+        walls = (pv.PVDReader(FileName=moving_walls) if os.path.isfile(moving_walls)
+                 else pv.XMLPolyDataReader(FileName=[walls_file]))
         wdisplay = pv.Show(walls, view)
         wdisplay.Representation = "Surface With Edges"
         wdisplay.AmbientColor = wdisplay.DiffuseColor = [0.75, 0.75, 0.8]

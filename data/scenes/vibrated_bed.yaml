@@ -10,7 +10,9 @@
 # walls' work as energy fed in. Its error, some 3 % of the initial energy at this step, is
 # velocity Verlet's at impacts (its dashpot sees the half-step velocity): it halves with the
 # step (0.033, 0.016 and 0.0082 of it at 0.02, 0.01 and 0.005 of the collision time;
-# doc/physics.md section 15).
+# doc/physics.md section 15). tests/paraview/check_moving_walls.py checks the walls.pvd this
+# writes with the floor's amplitude and frequency, the paddle's rate and corner, end_time and the
+# frame interval written here: change them together.
 gravity: [0.0, 0.0, -9.81]
 materials:
   - {name: glass, density: 2500.0}

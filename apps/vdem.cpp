@@ -424,6 +424,7 @@ int run_scene(const std::string& file, const std::optional<std::string>& output_
           write_checkpoint_of(engine);
         if (g_signal != 0)
           outputs.write_last(engine.steps(), engine.time(), engine.particles(), &engine.forces());
+        outputs.write_end_state(engine.steps(), engine.time(), engine.particles());
         outputs.finish();
         print_summary(engine, seconds());
         return g_signal != 0 ? stopped(engine) : 0;

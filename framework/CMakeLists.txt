@@ -14,6 +14,7 @@ add_library(vdem_framework
   simulation/simulation.cpp
   io/atomic_file.cpp
   io/checkpoint.cpp
+  io/end_state.cpp
   io/scene_yaml.cpp
   io/stl_reader.cpp
   io/trajectory_csv.cpp

@@ -29,6 +29,7 @@ add_executable(vdem_unit_tests
   test_integrators.cpp
   test_neighbor.cpp
   test_outlets.cpp
+  test_end_state.cpp
   test_probes.cpp
   test_progress.cpp
   test_registry.cpp
@@ -324,6 +325,13 @@ add_test(NAME scenes.insert_bed
           -DEXPECT_CODE=0 "-DEXPECT_STDOUT=and 2635 more particles.*11 VTK frames"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
 set_tests_properties(scenes.insert_bed PROPERTIES LABELS unit TIMEOUT 300)
+# Its end state (outputs.end_state) read back by a second scene, as a user starts a run from a
+# settled bed (io/end_state.hpp).
+add_test(NAME scenes.end_state_restart
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/end_state_restart.py
+          $<TARGET_FILE:vdem> ${PROJECT_SOURCE_DIR}/data/scenes/insert_bed.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/end_state_restart)
+set_tests_properties(scenes.end_state_restart PROPERTIES LABELS unit TIMEOUT 300)
 
 # The example scene of periodic boundaries: a chute periodic along x and y, 400 spheres inserted
 # without overlap through the faces, run for 0.1 s (doc/physics.md section 19).

@@ -5,7 +5,9 @@
 # blocks by example (doc/physics.md section 17): a region (box or cylinder), a count or a
 # solid fraction, a radius (a number, or uniform / normal / log_normal / list), a material, an
 # optional velocity, and the seed that makes the placement reproducible. Open
-# out/insert_bed/particles.pvd in ParaView and colour by radius.
+# out/insert_bed/particles.pvd in ParaView and colour by radius. The bed as the run leaves it
+# is out/insert_bed/bed.txt (outputs.end_state), a particle file whose header gives the
+# `particles:` line of a scene that starts from it.
 gravity: [0.0, 0.0, -9.81]
 materials:
   - {name: glass, density: 2500.0}
@@ -33,3 +35,4 @@ time_step: {fraction_of_collision_time: 0.02}
 end_time: 0.05
 outputs:
   vtk: {folder: out/insert_bed, every_time: 0.005}
+  end_state: {file: out/insert_bed/bed.txt}

@@ -218,7 +218,6 @@ public:
   }
   // Whether some wall moves as a whole (not only its surface, as a belt's).
   bool walls_move() const { return geometry_moves_; }
-  double time() const { return time_; }
 
   // Periodic boundaries (neighbor/periodic_box.hpp): pairs meet through the box's faces. The
   // particles are wrapped back into the box only where the pair list is rebuilt anyway, since
@@ -309,13 +308,14 @@ protected:
   [[gnu::always_inline]] double plane_overlap(std::size_t w, const Vec3& x, double r) const {
     return walls_[w].opening > 0.0 ? walls_[w].overlap(x, r) : overlap(planes_[w], x, r);
   }
+  // The velocity at c of wall w's surface: its motion's, plus a belt's or a turning
+  // cylinder's own (a mesh has none of its own).
   Vec3 wall_surface_velocity(std::size_t w, const Vec3& c) const {
-    const std::size_t np = planes_.size(), nf = first_triangle();
-    if (w >= nf) // a mesh at rest, or its motion's velocity at c
-      return mesh_motion_.empty() ? Vec3::Zero()
-                                  : mesh_motion_[triangles_.mesh_of(w - nf)].velocity_at(c, time_);
-    return (w < np ? surface_velocity_[w] : cylinders_[w - np].surface_velocity(c)) +
-           wall_velocity_[w];
+    const std::size_t np = planes_.size();
+    const Vec3 body = wall_body_velocity(w, c);
+    if (w >= first_triangle())
+      return body;
+    return (w < np ? surface_velocity_[w] : cylinders_[w - np].surface_velocity(c)) + body;
   }
   // The velocity at x of wall w's motion (its geometry's, not a belt's surface's), m/s.
   Vec3 wall_body_velocity(std::size_t w, const Vec3& x) const {
@@ -353,7 +353,6 @@ protected:
   // set_time's work: each moving wall posed at t from its pose at t = 0, and its velocity.
   [[gnu::noinline]] void move_walls(double t) {
     time_ = t;
-    wall_velocity_.resize(first_triangle(), Vec3::Zero());
     for (std::size_t w = 0; w < walls_.size(); ++w)
       if (const WallMotion& m = walls_[w].motion; m.moves()) {
         walls_[w].point = start_points_[w] + m.displacement(t);

@@ -2,6 +2,7 @@
 
 #include "base/errors.hpp"
 #include "contact/contact_forces.hpp"
+#include "io/end_state.hpp"
 #include "scene/properties.hpp"
 
 #include <fmt/format.h>
@@ -47,6 +48,13 @@ std::string csv_path_of(const Scene& s, const std::optional<std::string>& output
 
 std::string discharge_path_of(const Scene& s, const std::optional<std::string>& output_dir) {
   return s.outputs.discharge_csv ? in_output_dir(s.outputs.discharge_csv->file, output_dir) : "";
+}
+std::string end_state_path_of(const Scene& s, const std::optional<std::string>& output_dir) {
+  return s.outputs.end_state ? in_output_dir(s.outputs.end_state->file, output_dir) : "";
+}
+bool same_file(const std::string& a, const std::string& b) {
+  return !a.empty() && !b.empty() &&
+         fs::weakly_canonical(fs::absolute(a)) == fs::weakly_canonical(fs::absolute(b));
 }
 
 } // namespace
@@ -106,6 +114,27 @@ SceneOutputs::SceneOutputs(const Scene& scene, double dt,
                                    discharge_path_));
     discharge_ = std::make_unique<AtomicFile>(discharge_path_);
     discharge_->print("time,outlet,id,radius,mass,x,y,z,vx,vy,vz\n");
+  }
+  if (scene.outputs.end_state) {
+    end_state_path_ = end_state_path_of(scene, output_dir);
+    const auto refuse = [&](const std::string& what) {
+      throw InputError(
+          scene.source, "outputs.end_state.file",
+          fmt::format("'{}' is {}: give the end state another name", end_state_path_, what));
+    };
+    if (v && written_by_vtk_series(end_state_path_, vtk_folder))
+      refuse(fmt::format("a file of the VTK series in '{}'", vtk_folder));
+    if (same_file(end_state_path_, csv_path_))
+      refuse("the trajectory CSV");
+    if (same_file(end_state_path_, discharge_path_))
+      refuse("the discharge CSV");
+    // Written over its own input, the scene would start from its end the next time it ran.
+    if (same_file(end_state_path_, scene.particles_file))
+      refuse("the particle file this scene reads");
+    end_state_ = true;
+    source_ = scene.source;
+    materials_ = scene.materials;
+    periodic_ = scene.periodic;
   }
 }
 
@@ -196,14 +225,23 @@ void SceneOutputs::write_last(long step, double time, const Particles& p,
 void SceneOutputs::check_not_an_output(const Scene& scene,
                                        const std::optional<std::string>& output_dir,
                                        const std::string& path, const std::string& key) {
-  const fs::path f = fs::weakly_canonical(fs::absolute(path));
-  const bool is_csv = scene.outputs.trajectory_csv &&
-                      f == fs::weakly_canonical(fs::absolute(csv_path_of(scene, output_dir)));
-  if (is_csv ||
-      (scene.outputs.vtk && written_by_vtk_series(path, vtk_folder_of(scene, output_dir))))
+  const char* what = nullptr;
+  if (same_file(path, csv_path_of(scene, output_dir)))
+    what = "the trajectory CSV";
+  else if (same_file(path, discharge_path_of(scene, output_dir)))
+    what = "the discharge CSV";
+  else if (same_file(path, end_state_path_of(scene, output_dir)))
+    what = "the end state";
+  else if (scene.outputs.vtk && written_by_vtk_series(path, vtk_folder_of(scene, output_dir)))
+    what = "a file of the VTK series";
+  if (what)
     throw InputError(scene.source, key,
-                     fmt::format("'{}' is {}: give it another name", path,
-                                 is_csv ? "the trajectory CSV" : "a file of the VTK series"));
+                     fmt::format("'{}' is {}: give it another name", path, what));
+}
+
+void SceneOutputs::write_end_state(long step, double time, const Particles& p) {
+  if (end_state_)
+    vdem::write_end_state(end_state_path_, source_, materials_, periodic_, step, time, p);
 }
 
 void SceneOutputs::finish() {
@@ -227,6 +265,8 @@ std::string SceneOutputs::describe() const {
     s += fmt::format("trajectory: {}\n", csv_path_);
   if (discharge_)
     s += fmt::format("discharge: {}\n", discharge_path_);
+  if (end_state_)
+    s += fmt::format("end state: {} (when the run ends)\n", end_state_path_);
   return s;
 }
 

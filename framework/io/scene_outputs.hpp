@@ -87,6 +87,10 @@ public:
   // An interrupted run's last state: written by each output that has not written this step.
   void write_last(long step, double time, const Particles& p, const ForceField* forces = nullptr);
 
+  // outputs.end_state: the particles as the run leaves them, written once, when it ends or is
+  // interrupted (io/end_state.hpp); nothing without it.
+  void write_end_state(long step, double time, const Particles& p);
+
   // Refuses (InputError naming the scene and `key`) a path that is one of the files the scene's
   // outputs write (given output_dir), before any is written.
   static void check_not_an_output(const Scene& scene, const std::optional<std::string>& output_dir,
@@ -114,6 +118,10 @@ private:
   std::unique_ptr<AtomicFile> discharge_; // outputs.discharge_csv
   std::string discharge_path_;
   std::size_t discharged_ = 0; // the outflow events written so far
+  bool end_state_ = false;     // outputs.end_state, to end_state_path_
+  std::string end_state_path_, source_;
+  std::vector<Material> materials_; // the names the end state's material column writes
+  PeriodicBox periodic_;            // its positions are wrapped into it
   std::vector<PlaneWall> walls_;
   std::vector<CylinderWall> cylinders_;
   std::vector<TriangleMesh> meshes_;

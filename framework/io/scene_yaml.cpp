@@ -1,4 +1,5 @@
 #include "io/scene_yaml.hpp"
+#include "io/end_state.hpp"
 #include "io/stl_reader.hpp"
 #include "io/yaml_reader.hpp"
 
@@ -693,6 +694,7 @@ void read_particle_file(const YamlReader& r, const YAML::Node& n, Scene& s) {
   std::ifstream in(path);
   if (!in)
     r.fail("particles.file", fmt::format("cannot open '{}'", path.string()), n["file"]);
+  s.particles_file = path.string();
   int number = 0;
   const auto bad_line = [&](const std::string& problem) {
     r.fail("particles.file", fmt::format("{}:{}: {}", path.string(), number, problem), n["file"]);
@@ -1111,7 +1113,16 @@ void read_outlets(const YamlReader& r, const YAML::Node& n, Scene& s) {
 }
 
 void read_outputs(const YamlReader& r, const YAML::Node& n, Scene& s) {
-  r.allow_keys(n, "outputs", {"vtk", "trajectory_csv", "discharge_csv"});
+  r.allow_keys(n, "outputs", {"vtk", "trajectory_csv", "discharge_csv", "end_state"});
+  if (const YAML::Node c = n["end_state"]) {
+    const std::string key = "outputs.end_state";
+    r.allow_keys(c, key, {"file"});
+    EndStateOutput out;
+    out.file = r.text(r.child(c, key, "file"), key + ".file");
+    if (out.file.empty())
+      r.fail(key + ".file", "must not be empty", c["file"]);
+    s.outputs.end_state = out;
+  }
   if (const YAML::Node c = n["discharge_csv"]) {
     const std::string key = "outputs.discharge_csv";
     r.allow_keys(c, key, {"file"});
@@ -1348,6 +1359,15 @@ Scene read_scene(const YamlReader& r, const YAML::Node& root, const SceneLimits&
                fmt::format("starts inside outlet '{}', which would take it out at the first step "
                            "(a half-space holds the side its normal points to)",
                            shown(o.name)));
+  if (s.outputs.end_state)
+    for (const Material& m : s.materials)
+      if (!writable_material_name(m.name))
+        r.fail("outputs.end_state",
+               fmt::format("material '{}' cannot be a word of the end state's material column "
+                           "(a particle file's words are split at spaces, tabs, commas and '#'): "
+                           "rename it",
+                           shown(m.name)),
+               root["outputs"]["end_state"]);
   if (s.outputs.discharge_csv && s.outlets.empty())
     r.fail("outputs.discharge_csv", "the scene has no outlets: nothing can leave it",
            root["outputs"]["discharge_csv"]);

@@ -163,11 +163,19 @@ struct DischargeCsvOutput {
   std::string file;
 };
 
+// end_state: {file}: the particles as the run leaves them (its end, or the step it was
+// interrupted at), as a particle file a scene reads back (`particles: {file, columns}`), every
+// number written to round-trip exactly (io/end_state.hpp).
+struct EndStateOutput {
+  std::string file;
+};
+
 struct Outputs {
   std::optional<VtkOutput> vtk;
   std::optional<TrajectoryCsvOutput> trajectory_csv;
   std::optional<DischargeCsvOutput> discharge_csv;
-  bool any() const { return vtk || trajectory_csv || discharge_csv; }
+  std::optional<EndStateOutput> end_state;
+  bool any() const { return vtk || trajectory_csv || discharge_csv || end_state; }
 };
 
 struct Scene {
@@ -185,6 +193,9 @@ struct Scene {
   // Periodic boundaries along any of x, y, z (neighbor/periodic_box.hpp); none by default.
   PeriodicBox periodic;
   std::vector<ParticleSpec> particles;
+  // The particle file they were read from (particles: {file}), as the reader resolved it from
+  // the scene's folder; empty when they are listed, inserted or built in code.
+  std::string particles_file;
   // A uniform gas acting on every particle (drag and buoyancy); none: vacuum, and nothing of
   // the gas is built (forces/uniform_gas.hpp).
   std::optional<GasSpec> gas;

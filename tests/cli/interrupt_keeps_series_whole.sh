@@ -4,7 +4,8 @@
 # VTK file, the last one the state it stopped at. The frames counted are the particle frames
 # (walls.vtp is not one), and the listing is compared with what existed when the signal went:
 # a signal that lands between a frame's file and the check after it stops the run at that
-# frame's step, which then is not written twice.
+# frame's step, which then is not written twice. The end state (outputs.end_state) is the
+# state it stopped at too: its header's time, and the one particle.
 set -euo pipefail
 vdem=$1 scene=$2 work=$3 signal=${4:-INT}
 case "$signal" in INT) expected=130 ;; TERM) expected=143 ;; *) echo "signal $signal?"; exit 2 ;; esac
@@ -39,7 +40,14 @@ for ds in frames:
     with open(f, "rb") as fh:
         tail = fh.read()[-64:]
     assert b"</VTKFile>" in tail, f"{f} is not a whole VTK file"
+end = open(os.path.join(os.path.dirname(pvd), "end_state.txt")).read()
+t_end = float(re.search(r"^# vdem end state of .* at t = (\S+) s \(step \d+\): 1 particle$", end,
+                        re.M).group(1))
+assert abs(t_end - stop) <= 1e-8 * abs(stop), f"end state at t = {t_end}, stopped at t = {stop}"
+rows = [l.split() for l in end.splitlines() if l and not l.startswith("#")]
+assert len(rows) == 1 and len(rows[0]) == 9 and rows[0][7:] == ["s", "0"], rows
+assert 0.1 <= float(rows[0][2]) <= 0.9, f"the particle is not in its box: {rows[0]}"
 leftovers = [f for f in os.listdir(os.path.dirname(pvd)) if f.endswith(".part")]
 assert not leftovers, f"temporaries left: {leftovers}"
-print(f"{len(frames)} frames listed, all present and whole")
+print(f"{len(frames)} frames listed, all present and whole; the end state at t = {t_end} s")
 PY

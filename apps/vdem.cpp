@@ -317,7 +317,8 @@ int run_scene(const std::string& file, const std::optional<std::string>& output_
     for (const std::string& w : stability_problems(scene))
       fmt::print(stderr, "warning: {}: {}\n", file, w);
   Simulation sim = compose(scene);
-  const double dt = resolve_time_step(scene);
+  // The engine's step (resolving it again would search the limiting contacts a second time).
+  const double dt = std::visit([](const auto& e) { return e.dt(); }, sim);
   std::optional<CheckpointData> resumed;
   if (resume)
     std::visit(
@@ -424,8 +425,8 @@ int run_scene(const std::string& file, const std::optional<std::string>& output_
           write_checkpoint_of(engine);
         if (g_signal != 0)
           outputs.write_last(engine.steps(), engine.time(), engine.particles(), &engine.forces());
+        outputs.finish(); // the others whole first, whatever becomes of the end state
         outputs.write_end_state(engine.steps(), engine.time(), engine.particles());
-        outputs.finish();
         print_summary(engine, seconds());
         return g_signal != 0 ? stopped(engine) : 0;
       },

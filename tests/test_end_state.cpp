@@ -17,6 +17,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -166,6 +168,11 @@ TEST_P(EndStateRoundTrip, AReadBackSceneHasTheParticlesTheRunEndedWith) {
       << header;
   const Scene again = parse_scene(reading(text, path), dir + "again.yaml");
   EXPECT_EQ(std::filesystem::path(again.particles_file), std::filesystem::path(path));
+  // The file itself has them inside the box (the reader would wrap them too; LAMMPS would not).
+  for (const ParticleSpec& q : again.particles) {
+    EXPECT_GE(q.position.x(), 0.0);
+    EXPECT_LT(q.position.x(), 0.01);
+  }
   const Particles read = initial_particles(again);
   expect_same_particles(read, end);
   EXPECT_TRUE(read.fixed(0));
@@ -262,6 +269,91 @@ end_time: 0.4
   EXPECT_EQ(read.radius[1], 0.006);
 }
 
+// Numbers at the edges of the doubles read back to the bit, their signs too: -0, the smallest
+// subnormal, the largest double, 0.1 + 0.2 (17 significant digits), 1e16 (where fixed and
+// exponent notation meet).
+TEST(EndState, EveryDoubleReadsBackToTheBitSignIncluded) {
+  const std::string dir = test::temp_path("vdem_end_state", "");
+  Scene s;
+  s.source = dir + "edges.yaml";
+  s.materials.push_back(Material{});
+  s.materials[0].name = "m";
+  s.materials[0].density = 2500.0;
+  s.outputs.end_state = EndStateOutput{dir + "edges.txt"};
+  const std::vector<double> edges = {-0.0,      5e-324, -2.5e-310, 1.7976931348623157e308,
+                                     0.1 + 0.2, 1e16,   -1e-300,   123456789.123456789};
+  // Positions of a size the start checks take (their cell grid spans the particles).
+  const std::vector<double> small = {-0.0, 5e-324, -2.5e-310, 0.1 + 0.2};
+  Particles p;
+  for (std::size_t k = 0; k + 2 < edges.size(); ++k)
+    p.add(Vec3(0.1 * static_cast<double>(k), small[k % 4], small[(k + 1) % 4]),
+          Vec3(edges[k + 2], edges[k], edges[k + 1]), 1e-3, 2500.0, 0, static_cast<int>(k));
+  {
+    SceneOutputs outputs(s, 1e-5, std::nullopt);
+    outputs.write_end_state(7, 7e-5, p);
+  }
+  const Scene back = parse_scene(
+      "materials: [{name: m, density: 2500}]\n"
+      "contact: {k_n: 1.0e4, e_n: 0.5}\n"
+      "particles: {file: edges.txt, columns: [x, y, z, r, vx, vy, vz, material, fixed]}\n"
+      "integrator: velocity_verlet\ntime_step: {value: 1.0e-5}\nend_time: 1.0e-4\n"
+      "stability_check: off\nallow_initial_overlap: true\n",
+      dir + "edges_back.yaml");
+  ASSERT_EQ(back.particles.size(), p.size());
+  const auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_EQ(bits(back.particles[i].position[a]), bits(p.position[i][a])) << i << " " << a;
+      EXPECT_EQ(bits(back.particles[i].velocity[a]), bits(p.velocity[i][a])) << i << " " << a;
+    }
+}
+
+// An end state of an earlier run under the name is removed when the outputs open (a run that
+// then stops on an instability leaves none, not a stale one), and an unfilled one leaves
+// nothing; a file there that is not an end state, or a folder, is refused, never removed. With
+// no particle left the file says that no scene can start from it.
+TEST(EndState, AStaleOneIsRemovedAndNothingElseIs) {
+  const std::string dir = test::temp_path("vdem_end_state", "");
+  const std::string path = dir + "stale.txt";
+  std::filesystem::remove_all(path);
+  const Scene s = parse_scene("gravity: [0, 0, -9.81]\nmaterials: [{name: m, density: 2500}]\n"
+                              "contact: {k_n: 1.0e4, e_n: 0.5}\n"
+                              "particles: [{position: [0, 0, 0.02], radius: 0.005, material: m}]\n"
+                              "integrator: velocity_verlet\ntime_step: {value: 1.0e-5}\n"
+                              "end_time: 0.01\noutputs: {end_state: {file: " +
+                                  path + "}}\n",
+                              dir + "stale.yaml");
+  std::ofstream(path) << kEndStateFirstLine << "an earlier run at t = 1 s (step 9): 1 particle\n";
+  {
+    SceneOutputs outputs(s, 1e-5, std::nullopt);
+    EXPECT_FALSE(std::filesystem::exists(path)); // gone as the outputs open
+  } // the run never reached its end: nothing under either name
+  EXPECT_FALSE(std::filesystem::exists(path));
+  EXPECT_FALSE(std::filesystem::exists(path + ".part"));
+  std::ofstream(path) << "gravity: [0, 0, -9.81]  # somebody's scene\n";
+  try {
+    SceneOutputs outputs(s, 1e-5, std::nullopt);
+    ADD_FAILURE() << "a file that is not an end state was replaced";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("outputs.end_state.file: '" + path +
+                                         "' is a file that is not an end state"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(read_text(path), "gravity: [0, 0, -9.81]  # somebody's scene\n");
+  std::filesystem::remove(path);
+  std::filesystem::create_directories(path);
+  EXPECT_THROW(SceneOutputs(s, 1e-5, std::nullopt), InputError);
+  std::filesystem::remove(path);
+  {
+    SceneOutputs outputs(s, 1e-5, std::nullopt);
+    outputs.write_end_state(3, 3e-5, Particles{});
+  }
+  const std::string empty = read_text(path);
+  EXPECT_NE(empty.find("no particle is left"), std::string::npos) << empty;
+  EXPECT_NE(empty.find("): 0 particles\n"), std::string::npos) << empty;
+}
+
 // Refused, naming the key: no file, an unknown key, a material name the material column
 // cannot hold; the file one the run writes otherwise or reads.
 TEST(EndState, WhatCannotBeWrittenOrReadBackIsRefused) {
@@ -288,7 +380,8 @@ TEST(EndState, WhatCannotBeWrittenOrReadBackIsRefused) {
   spaced.replace(spaced.find("name: m,"), 8, "name: 'a b',");
   spaced.replace(spaced.find("material: m}"), 12, "material: 'a b'}");
   refused(spaced + "outputs: {end_state: {file: a.txt}}\n",
-          "outputs.end_state: material 'a b' cannot be a word of the end state's material column");
+          "outputs.end_state: material 'a b' cannot be a word of the end state's material "
+          "column");
   refused(base + "outputs: {trajectory_csv: {file: " + dir + "t.csv, every_steps: 10}, " +
               "end_state: {file: " + dir + "t.csv}}\n",
           "outputs.end_state.file: '" + dir + "t.csv' is the trajectory CSV");

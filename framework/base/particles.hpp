@@ -79,6 +79,21 @@ struct Particles {
       add_rotation_of(size() - 1);
   }
 
+  // Room for n particles in every array add() fills, so that n adds allocate each array once, at
+  // its size (push_back's growth alone leaves up to half of it unused: 1e6 spheres, ~100 MB).
+  void reserve(std::size_t n) {
+    position.reserve(n);
+    velocity.reserve(n);
+    acceleration.reserve(n);
+    force.reserve(n);
+    radius.reserve(n);
+    mass.reserve(n);
+    inv_mass.reserve(n);
+    material.reserve(n);
+    id.reserve(n);
+    contacts.reserve(n);
+  }
+
   // Keeps the particles whose keep[i] is true, in their order (an outlet took the others).
   void keep_only(const std::vector<char>& keep) {
     std::size_t n = 0;

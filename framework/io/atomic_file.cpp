@@ -58,6 +58,16 @@ long long AtomicFile::flush() {
   return at < 0 ? 0 : at;
 }
 
+void AtomicFile::discard() noexcept {
+  if (!file_)
+    return;
+  std::fclose(std::exchange(file_, nullptr));
+  if (!in_place()) {
+    std::error_code ec;
+    fs::remove(temp_, ec);
+  }
+}
+
 void AtomicFile::commit(bool sync) {
   if (!file_)
     throw std::runtime_error(failure(EBADF));

@@ -45,6 +45,9 @@ public:
   long long flush();
   // Flushes, syncs (when `sync`), closes and renames to the final name; throws naming the file.
   void commit(bool sync = false);
+  // Closes and removes the temporary (a file opened early that the run never filled), leaving
+  // nothing under either name; a special file is only closed. Never throws.
+  void discard() noexcept;
   // The message for a failed write with errno-style code `error`.
   std::string failure(int error) const;
 

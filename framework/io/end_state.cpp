@@ -7,6 +7,7 @@
 
 #include <array>
 #include <filesystem>
+#include <string_view>
 
 namespace vdem {
 
@@ -19,20 +20,28 @@ std::vector<std::string> end_state_columns(const Particles& p) {
 }
 
 bool writable_material_name(const std::string& name) {
-  return !name.empty() && name.find_first_of(" \t\r\n,#") == std::string::npos;
+  // The NUL too (a YAML "\0"): the reader refuses a line holding one.
+  constexpr std::string_view separators(" \t\r\n,#\0", 7);
+  return !name.empty() && name.size() <= 256 && name.find_first_of(separators) == std::string::npos;
 }
 
-void write_end_state(const std::string& path, const std::string& source,
+void write_end_state(AtomicFile& f, const std::string& source,
                      const std::vector<Material>& materials, const PeriodicBox& periodic, long step,
                      double time, const Particles& p) {
   const std::vector<std::string> columns = end_state_columns(p);
-  AtomicFile f(path);
+  // The file's name as a YAML single-quoted scalar (a ' doubled), whatever it holds.
+  std::string name = std::filesystem::path(f.path()).filename().string();
+  for (std::size_t k = name.find('\''); k != std::string::npos; k = name.find('\'', k + 2))
+    name.insert(k, 1, '\'');
   // "{}" is fmt's shortest representation that reads back to the same double.
-  f.print("# vdem end state of {} at t = {} s (step {}): {} particle{}\n",
+  f.print("{}{} at t = {} s (step {}): {} particle{}\n", kEndStateFirstLine,
           source.empty() ? std::string("a scene built in code") : source, time, step, p.size(),
           p.size() == 1 ? "" : "s");
-  f.print("# read it with  particles: {{file: {}, columns: [{}]}}\n",
-          std::filesystem::path(path).filename().string(), fmt::join(columns, ", "));
+  if (p.size() == 0)
+    f.print("# no particle is left (they all went through outlets): no scene can start from it, "
+            "as a particle file must hold one\n");
+  f.print("# read it with  particles: {{file: '{}', columns: [{}]}}\n", name,
+          fmt::join(columns, ", "));
   // Particles in contact overlap: the start checks refuse that unless the scene allows it.
   f.print("# particles in contact overlap: a scene that reads it needs allow_initial_overlap: "
           "true\n");
@@ -50,7 +59,6 @@ void write_end_state(const std::string& path, const std::string& source,
     f.print(" {} {}\n", materials[static_cast<std::size_t>(p.material[i])].name,
             p.fixed(i) ? 1 : 0);
   }
-  f.commit();
 }
 
 } // namespace vdem

@@ -10,12 +10,20 @@
 // springs, rolling springs), an integrator's past steps (Adams-Bashforth), the periodic image
 // counts (each position is written wrapped into the box, where the engine may have let it stand
 // up to half a skin outside since its last list rebuild) and the particle ids (a scene
-// that reads the file numbers them from 0 in its order). Nor velocity Verlet's last
+// that reads the file numbers them from 0 in its order), nor the time: the scene that reads it
+// starts at t = 0, its moving walls at their t = 0 poses. Nor velocity Verlet's last
 // accelerations, which were evaluated at the half-kicked velocities: the scene that reads the
 // file evaluates them at the written ones, so where dashpots act its first step differs (by
-// rounding-sized to dt-sized amounts), while symplectic Euler's frictionless run goes on to the
-// bit. A run that must go on exactly as if never stopped takes a checkpoint (io/checkpoint.hpp).
+// rounding-sized to dt-sized amounts). A frictionless symplectic Euler run without periodic axes
+// or moving walls goes on from it to the bit (with periodic axes, a wrap at another step rounds
+// a position otherwise). A run that must go on exactly as if never stopped takes a checkpoint
+// (io/checkpoint.hpp).
+//
+// Spin columns are written where the particles rotate; a scene without a tangential law refuses
+// a spin, so a bed settled with friction starts a frictionless scene once they are cut
+// (`cut -d' ' -f1-7,11-`, and the columns named without wx wy wz).
 #include "base/particles.hpp"
+#include "io/atomic_file.hpp"
 #include "neighbor/periodic_box.hpp"
 #include "scene/scene.hpp"
 
@@ -24,17 +32,23 @@
 
 namespace vdem {
 
+// How an end state's first line begins: an existing file is replaced only if it is one.
+inline constexpr const char* kEndStateFirstLine = "# vdem end state of ";
+
 // The columns written for these particles, in order: x y z r vx vy vz [wx wy wz] material fixed.
 std::vector<std::string> end_state_columns(const Particles& p);
 
 // Whether a material name can be a word of a particle file (no spaces, tabs, line breaks,
-// commas or '#', which the reader splits words at; not empty).
+// commas or '#', which the reader splits words at, and no NUL; not empty, at most 256
+// characters, so that a line stays within the reader's bound).
 bool writable_material_name(const std::string& name);
 
-// Writes the file whole or not at all (io/atomic_file.hpp); throws std::runtime_error naming
-// it if it cannot be written. `source` (the scene file), `time` and `step` go into its header;
-// `materials` are the scene's, which the particles' material indices name; `periodic` its box.
-void write_end_state(const std::string& path, const std::string& source,
+// Writes the end state to `f` (the caller commits it: io/atomic_file.hpp); throws
+// std::runtime_error naming the file if it cannot be written. `source` (the scene file), `time`
+// and `step` go into its header; `materials` are the scene's, which the particles' material
+// indices name; `periodic` its box. With no particle left (all through outlets) it is the
+// header alone, which says that no scene can start from it.
+void write_end_state(AtomicFile& f, const std::string& source,
                      const std::vector<Material>& materials, const PeriodicBox& periodic, long step,
                      double time, const Particles& p);
 

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 
 namespace vdem {
@@ -131,7 +132,26 @@ SceneOutputs::SceneOutputs(const Scene& scene, double dt,
     // Written over its own input, the scene would start from its end the next time it ran.
     if (same_file(end_state_path_, scene.particles_file))
       refuse("the particle file this scene reads");
-    end_state_ = true;
+    if (fs::is_directory(end_state_path_))
+      refuse("a folder");
+    if (fs::is_regular_file(end_state_path_)) { // never a stale end state under its name
+      // Only a file vdem wrote as an end state is removed: never a scene, a mesh or a checkpoint
+      // that happens to be named so.
+      std::ifstream in(end_state_path_);
+      std::string first;
+      std::getline(in, first);
+      if (!first.starts_with(kEndStateFirstLine))
+        refuse("a file that is not an end state (its first line is not '" +
+               std::string(kEndStateFirstLine) + "...')");
+      in.close();
+      std::error_code ec;
+      fs::remove(end_state_path_, ec);
+      if (ec)
+        throw std::runtime_error(fmt::format("{}: an end state of an earlier run cannot be "
+                                             "removed: {}",
+                                             end_state_path_, ec.message()));
+    }
+    end_state_ = std::make_unique<AtomicFile>(end_state_path_);
     source_ = scene.source;
     materials_ = scene.materials;
     periodic_ = scene.periodic;
@@ -239,9 +259,17 @@ void SceneOutputs::check_not_an_output(const Scene& scene,
                      fmt::format("'{}' is {}: give it another name", path, what));
 }
 
-void SceneOutputs::write_end_state(long step, double time, const Particles& p) {
+SceneOutputs::~SceneOutputs() {
   if (end_state_)
-    vdem::write_end_state(end_state_path_, source_, materials_, periodic_, step, time, p);
+    end_state_->discard();
+}
+
+void SceneOutputs::write_end_state(long step, double time, const Particles& p) {
+  if (!end_state_)
+    return;
+  vdem::write_end_state(*end_state_, source_, materials_, periodic_, step, time, p);
+  end_state_->commit();
+  end_state_.reset();
 }
 
 void SceneOutputs::finish() {

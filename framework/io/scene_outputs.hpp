@@ -70,6 +70,9 @@ public:
   // its frames, the trajectory cut to its length); the initial state is not written again.
   SceneOutputs(const Scene& scene, double dt, const std::optional<std::string>& output_dir,
                const OutputsState* resume = nullptr);
+  ~SceneOutputs();
+  SceneOutputs(const SceneOutputs&) = delete;
+  SceneOutputs& operator=(const SceneOutputs&) = delete;
 
   // The state to checkpoint; the trajectory's rows so far are flushed to its file first.
   OutputsState state();
@@ -88,7 +91,9 @@ public:
   void write_last(long step, double time, const Particles& p, const ForceField* forces = nullptr);
 
   // outputs.end_state: the particles as the run leaves them, written once, when it ends or is
-  // interrupted (io/end_state.hpp); nothing without it.
+  // interrupted (io/end_state.hpp); nothing without it. An end state of an earlier run under its
+  // name is removed when the outputs are opened (a file there that is not one is refused), so a
+  // run that stops on an instability leaves none rather than a stale one.
   void write_end_state(long step, double time, const Particles& p);
 
   // Refuses (InputError naming the scene and `key`) a path that is one of the files the scene's
@@ -118,7 +123,9 @@ private:
   std::unique_ptr<AtomicFile> discharge_; // outputs.discharge_csv
   std::string discharge_path_;
   std::size_t discharged_ = 0; // the outflow events written so far
-  bool end_state_ = false;     // outputs.end_state, to end_state_path_
+  // outputs.end_state: opened when the outputs are (a path that cannot be written is found before
+  // the run), filled and committed by write_end_state, discarded if the run never gets there.
+  std::unique_ptr<AtomicFile> end_state_;
   std::string end_state_path_, source_;
   std::vector<Material> materials_; // the names the end state's material column writes
   PeriodicBox periodic_;            // its positions are wrapped into it

@@ -781,6 +781,7 @@ void read_particle_file(const YamlReader& r, const YAML::Node& n, Scene& s) {
   }
   if (s.particles.empty())
     r.fail("particles.file", fmt::format("'{}' holds no particles", path.string()), n["file"]);
+  s.particles.shrink_to_fit(); // the scene keeps them for the run: not push_back's spare room
 }
 
 void read_particles(const YamlReader& r, const YAML::Node& n, Scene& s) {

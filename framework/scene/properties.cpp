@@ -22,6 +22,7 @@ namespace vdem {
 
 Particles make_particles(const Scene& scene) {
   Particles p;
+  p.reserve(scene.particles.size());
   int next_id = 0;
   for (const ParticleSpec& s : scene.particles) {
     p.add(s.position, s.velocity, s.radius, scene.materials.at(s.material).density, s.material,

@@ -80,8 +80,10 @@ Simulation compose(const Scene& scene) {
     if (const auto problems = stability_problems(scene); !problems.empty())
       throw InputError(scene.source, "time_step",
                        problems.front() + " (stability_check: warn or off runs it anyway)");
-  Particles particles = make_particles(scene);
+  // The step first: its search for the limiting contacts builds particles and a list of its
+  // own, freed before the run's are (a million spheres: some 100 MB less at the peak).
   const double dt = resolve_time_step(scene);
+  Particles particles = make_particles(scene);
   std::unique_ptr<ForceField> forces = make_force_field(scene, dt);
   if (scene.energy) {
     if (scene.gas)

@@ -1,11 +1,11 @@
 """data/scenes/insert_bed.yaml writes its end state (outputs.end_state), and a second scene
 starts from it as a user does: the header's `particles:` line, allow_initial_overlap (the bed's
 contacts overlap), the same contact law. Checked: the file holds the 2645 particles, 645 steel
-and 2000 glass, with spin columns (the bed has friction), every number a double that reads back
-(Python's float of the text, written again, is the same text); the second scene runs, and the
-first of its particles it prints starts where the file put it.
+and 2000 glass, with spin columns (the bed has friction) and finite numbers; the second scene
+reads it and runs. (That every number reads back to the bit is tests/test_end_state.cpp's.)
 Usage: end_state_restart.py VDEM SCENE WORK_DIR
 """
+import math
 import os
 import re
 import shutil
@@ -19,7 +19,7 @@ first = subprocess.run([vdem, "run", scene, "--output-dir", work, "--quiet"], ca
 assert first.returncode == 0, f"exit code {first.returncode}\n{first.stdout}\n{first.stderr}"
 assert re.search(r"end state: .*bed\.txt", first.stdout), first.stdout
 text = open(os.path.join(work, "bed.txt")).read()
-header = re.search(r"^# read it with  (particles: \{file: bed\.txt, columns: \[([^\]]*)\]\})$", text,
+header = re.search(r"^# read it with  (particles: \{file: 'bed\.txt', columns: \[([^\]]*)\]\})$", text,
                    re.M)
 assert header, text[:500]
 columns = header.group(2).split(", ")
@@ -29,8 +29,7 @@ assert len(rows) == 2645, len(rows)
 assert sum(r[10] == "steel" for r in rows) == 645 and sum(r[10] == "glass" for r in rows) == 2000
 assert all(r[11] == "0" for r in rows)
 for r in rows:
-    for w in r[:10]:
-        assert float(w) == float(repr(float(w))), w
+    assert all(math.isfinite(float(w)) for w in r[:10]), r
 spinning = sum(any(float(w) != 0.0 for w in r[7:10]) for r in rows)
 # After 0.05 s most glass spheres still fall untouched; the steel bed's have met (368 spin).
 assert spinning > 200, f"only {spinning} spheres spin"

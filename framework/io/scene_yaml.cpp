@@ -1115,24 +1115,18 @@ void read_outlets(const YamlReader& r, const YAML::Node& n, Scene& s) {
 
 void read_outputs(const YamlReader& r, const YAML::Node& n, Scene& s) {
   r.allow_keys(n, "outputs", {"vtk", "trajectory_csv", "discharge_csv", "end_state"});
-  if (const YAML::Node c = n["end_state"]) {
-    const std::string key = "outputs.end_state";
+  // An output that is one file written when it is due: {file}, not empty.
+  const auto file_of = [&](const YAML::Node& c, const std::string& key) {
     r.allow_keys(c, key, {"file"});
-    EndStateOutput out;
-    out.file = r.text(r.child(c, key, "file"), key + ".file");
-    if (out.file.empty())
+    std::string file = r.text(r.child(c, key, "file"), key + ".file");
+    if (file.empty())
       r.fail(key + ".file", "must not be empty", c["file"]);
-    s.outputs.end_state = out;
-  }
-  if (const YAML::Node c = n["discharge_csv"]) {
-    const std::string key = "outputs.discharge_csv";
-    r.allow_keys(c, key, {"file"});
-    DischargeCsvOutput out;
-    out.file = r.text(r.child(c, key, "file"), key + ".file");
-    if (out.file.empty())
-      r.fail(key + ".file", "must not be empty", c["file"]);
-    s.outputs.discharge_csv = out;
-  }
+    return file;
+  };
+  if (const YAML::Node c = n["end_state"])
+    s.outputs.end_state = EndStateOutput{file_of(c, "outputs.end_state")};
+  if (const YAML::Node c = n["discharge_csv"])
+    s.outputs.discharge_csv = DischargeCsvOutput{file_of(c, "outputs.discharge_csv")};
   if (const YAML::Node v = n["vtk"]) {
     const std::string key = "outputs.vtk";
     r.allow_keys(v, key, {"folder", "every_steps", "every_time", "format", "contacts"});

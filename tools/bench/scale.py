@@ -41,6 +41,8 @@ import sys
 import tempfile
 import time
 
+from end_state_file import read_end_state
+
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SETTLING = os.path.join(ROOT, "bench", "settling")
 L_OVER_D, N_TILE, D = 20, 10000, 1.0e-3
@@ -93,20 +95,6 @@ integrator: velocity_verlet
 time_step: {{value: {dt!r}}}    # bench/settling/params.py's DT, the step LAMMPS takes
 end_time: {end_time!r}
 {extra}"""
-
-
-def read_state(path):
-    """The end state's columns and rows (as text, so that the tiles copy them exactly)."""
-    columns, rows = None, []
-    with open(path) as f:
-        for line in f:
-            if line.startswith("# read it with"):
-                columns = re.search(r"columns: \[([^\]]*)\]", line).group(1).split(", ")
-            elif not line.startswith("#") and line.strip():
-                rows.append(line.split())
-    if columns is None:
-        sys.exit(f"scale.py: {path} has no '# read it with' header line")
-    return columns, rows
 
 
 def contacts_per_particle(columns, rows):
@@ -228,7 +216,7 @@ def main():
                            "threads: 2\noutputs: {end_state: {file: tile.txt}}\n"))
     _, seconds, _ = run_measured([a.vdem, "run", "tile.yaml", "-q"], work,
                                  os.path.join(work, "tile.log"))
-    columns, rows = read_state(os.path.join(work, "tile.txt"))
+    columns, rows = read_end_state(os.path.join(work, "tile.txt"))
     iv = [columns.index(c) for c in ("vx", "vy", "vz")]
     vmax = max(math.sqrt(sum(float(r[i]) ** 2 for i in iv)) for r in rows)
     cpp = contacts_per_particle(columns, rows)

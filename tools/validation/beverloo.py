@@ -49,6 +49,8 @@ import tempfile
 from concurrent.futures import ThreadPoolExecutor
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(ROOT, "tools", "bench"))
+from end_state_file import read_end_state  # noqa: E402
 D, RHO, R_SILO, G = 3.0e-3, 2500.0, 0.03, 9.81
 C_BEVERLOO, K_BEVERLOO = 0.58, 1.5
 
@@ -86,20 +88,6 @@ def run(vdem, work, name, text):
     if r.returncode != 0:
         sys.exit(f"beverloo.py: vdem run {path} failed (exit {r.returncode}); see "
                  f"{os.path.join(work, name + '.log')}")
-
-
-def read_state(path):
-    """The end state's columns (from its header) and rows."""
-    columns, rows = None, []
-    with open(path) as f:
-        for line in f:
-            if line.startswith("# read it with"):
-                columns = re.search(r"columns: \[([^\]]*)\]", line).group(1).split(", ")
-            elif not line.startswith("#") and line.strip():
-                rows.append(line.split())
-    if columns is None:
-        sys.exit(f"beverloo.py: {path} has no '# read it with' header line")
-    return columns, rows
 
 
 def bulk_density(columns, rows):
@@ -181,7 +169,7 @@ def main():
             run(a.vdem, work, f"fill_{seed}",
                 scene(a.fill_time, insert,
                       extra=f"outputs: {{end_state: {{file: fill_{seed}.txt}}}}\n"))
-        columns, rows = read_state(os.path.join(work, f"fill_{seed}.txt"))
+        columns, rows = read_end_state(os.path.join(work, f"fill_{seed}.txt"))
         iv = [columns.index(c) for c in ("vx", "vy", "vz")]
         vmax = max(math.sqrt(sum(float(r[i]) ** 2 for i in iv)) for r in rows)
         rho_b, top = bulk_density(columns, rows)

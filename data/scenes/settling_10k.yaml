@@ -19,4 +19,5 @@ particles: {file: settling_10k.xyzr, material: bench_glass}
 neighbor_search: {method: verlet_list, skin: 1.0e-4}
 integrator: velocity_verlet
 time_step: {fraction_of_collision_time: 0.02}
-end_time: 0.01646   # 10,000 steps
+end_time: 0.01646   # 10,000 of LAMMPS' steps (bench/settling/params.py: t_c/50 of the damped contact);
+                    # 10,240 of vdem's, whose t_c is the undamped half-period (2.4 % shorter)

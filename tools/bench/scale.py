@@ -101,11 +101,10 @@ def contacts_per_particle(columns, rows):
     """Mean contacts a particle (pairs count for both, the floor for one), periodic x and y."""
     ix, iy, iz, ir = (columns.index(c) for c in ("x", "y", "z", "r"))
     pts = [(float(r[ix]), float(r[iy]), float(r[iz]), float(r[ir])) for r in rows]
-    cell, grid = 1.2 * D, {}
+    n = int(L // (1.2 * D))  # whole cells across the period, so the wrap meets its neighbours
+    cell, grid = L / n, {}
     for k, (x, y, z, _) in enumerate(pts):
         grid.setdefault((int(x // cell), int(y // cell), int(z // cell)), []).append(k)
-    n = int(L // cell)  # whole cells across the period, so the wrap meets its neighbours
-    cell = L / n
     pairs = 0
     for k, (x, y, z, r) in enumerate(pts):
         cx, cy, cz = int(x // cell), int(y // cell), int(z // cell)

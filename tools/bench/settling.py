@@ -106,7 +106,13 @@ def main():
                     "--prefix", os.path.join(work, "scene")], check=True, capture_output=True)
     # The vdem scene: data/scenes/settling_10k.yaml with this N's particle file and walls.
     scene = open(os.path.join(ROOT, "data", "scenes", "settling_10k.yaml")).read()
-    scene = scene.replace("settling_10k.xyzr", "scene.xyzr").replace("0.02", repr(L))
+    # Only the walls' 0.02 (the box side): the step's fraction_of_collision_time is 0.02 too (an
+    # earlier version replaced both, so --n 50000 ran at 2.25 times the step).
+    if scene.count("[0.02, 0, 0]") != 1 or scene.count("[0, 0.02, 0]") != 1:
+        sys.exit("settling.py: data/scenes/settling_10k.yaml's walls are not where this script "
+                 "expects them (x_max at [0.02, 0, 0], y_max at [0, 0.02, 0])")
+    scene = (scene.replace("settling_10k.xyzr", "scene.xyzr")
+             .replace("[0.02, 0, 0]", f"[{L!r}, 0, 0]").replace("[0, 0.02, 0]", f"[0, {L!r}, 0]"))
     if a.mu is not None:
         plain = "end_of_contact: pull}"
         if plain not in scene:
